@@ -136,8 +136,6 @@ pub struct ElasticShell {
     fft_inverse: Arc<dyn ComplexToReal<f64>>,
     /// Scratch of [`ElasticShell::deflection`] (interior, so that it keeps `&self`).
     conv: RefCell<ConvScratch>,
-    /// max_k G((0,k) ← (0,k)) [m/Pa].
-    self_compliance: f64,
     /// `thermal_transfer[(m·n_z + k)·n_z·n_r + (k' + n_z·l')]` = Θ_m[k, (k', l')] [m/K].
     thermal_transfer: Vec<C64>,
     /// cos(2πq/n_theta), sin(2πq/n_theta), q = 0..n_theta.
@@ -167,7 +165,6 @@ impl std::fmt::Debug for ElasticShell {
             .field("n_theta", &self.n_theta)
             .field("n_z", &self.n_z)
             .field("n_r", &self.n_r)
-            .field("self_compliance", &self.self_compliance)
             .finish()
     }
 }
@@ -473,10 +470,6 @@ impl ElasticShell {
                 }
             }
         }
-        let self_compliance = (0..nz)
-            .map(|k| kernel[(k * nz + k) * n])
-            .fold(f64::MIN, f64::max);
-
         // Spectra of the kernel rows for the FFT convolution of `deflection`:
         // δ_j = Σ_s g_s p_{j+s} ⇒ δ̂_m = conj(ĝ_m)·p̂_m (g real), with the 1/n of the inverse.
         let mut planner = RealFftPlanner::<f64>::new();
@@ -517,7 +510,6 @@ impl ElasticShell {
             fft_forward,
             fft_inverse,
             conv,
-            self_compliance,
             thermal_transfer,
             cos_tab,
             sin_tab,
@@ -630,12 +622,6 @@ impl ElasticShell {
                     .sum();
             }
         }
-    }
-
-    /// Compliance G(c,c) of a cell to its own pressure [m/Pa] (for Newton-type coupling): the
-    /// largest diagonal entry over the width (the diagonal grows towards the free ends).
-    pub fn self_compliance(&self) -> f64 {
-        self.self_compliance
     }
 
     /// Bore radial growth INTO the gap δ_T,B ≥ 0 for heating [m] per bore cell, from the shell

@@ -443,19 +443,23 @@ fn deflection_is_linear_positive_at_the_load_and_decays() {
     }
 }
 
-/// self_compliance is the largest diagonal coefficient (at the free ends, where it is about
-/// twice the mid-width value) and is positive.
+/// The compliance of a cell to its own pressure G(c,c) is positive and largest at the free
+/// ends of the shell, where the unsupported edge gives more than at mid-width.
 #[test]
-fn self_compliance_is_the_largest_diagonal_coefficient() {
+fn own_compliance_is_largest_at_the_free_ends() {
     let p = params(72, 16, 4);
     let sh = shell(&p, EndCondition::Free);
+    let diag = |k: usize| sh.influence(p.n_theta * k, p.n_theta * k);
     let diag_max = (0..sh.len())
         .map(|c| sh.influence(c, c))
         .fold(0.0, f64::max);
-    assert!(sh.self_compliance() > 0.0);
-    assert_eq!(sh.self_compliance(), diag_max);
-    let mid = sh.influence(p.n_theta * p.n_z / 2, p.n_theta * p.n_z / 2);
-    assert!(sh.self_compliance() > mid);
+    let mid = diag(p.n_z / 2);
+    assert!(mid > 0.0);
+    // The two ends mirror each other (to round-off).
+    let (near, far) = (diag(0), diag(p.n_z - 1));
+    assert_eq!(near.max(far), diag_max);
+    assert!((near - far).abs() <= 1e-12 * diag_max, "{near} vs {far}");
+    assert!(near > mid);
 }
 
 #[test]
