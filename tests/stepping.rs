@@ -101,13 +101,13 @@ fn solver_statistics_of_a_short_run_are_pinned() {
     assert_eq!(
         stats,
         StepStats {
-            steps_accepted: 118,
-            steps_rejected: 32,
+            steps_accepted: 94,
+            steps_rejected: 19,
             steps_failed: 0,
             steps_forced: 0,
-            reynolds_solves: 976,
-            coupling_passes: 910,
-            stiffness_updates: 39,
+            reynolds_solves: 513,
+            coupling_passes: 493,
+            stiffness_updates: 26,
             thermal_steps: 14,
             thermal_rejected: 3,
             thermal_solves: 34,

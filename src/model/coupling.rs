@@ -18,7 +18,7 @@
 use super::error::{failed, Failure, ModelError};
 use super::film::FilmWork;
 use super::forces::integrate_forces;
-use super::jacobians::{contact_derivative, coupled_operator};
+use super::jacobians::{contact_derivative, coupled_operator, pressure_response};
 use super::state::{FilmForces, State};
 use super::Core;
 use crate::anderson::Anderson;
@@ -252,6 +252,21 @@ impl FilmSolver {
                 NEWTON_KRYLOV_MAX,
             );
             cw.krylov_iterations += info.iterations as u32;
+            if safeguard {
+                // The pressure change the next pass would make, to first order: J Δ (one more
+                // back-substitution). Within the eq. 27 tolerance, this pass's pressure is
+                // already the converged one to that tolerance, and the pass that would only
+                // confirm it is saved. The deflection stays the one this pressure was solved
+                // with, so that film, pressure and forces are those of one solve.
+                pressure_response(film, step, tmp);
+                let mut num = 0.0;
+                for c in 0..tmp.len() {
+                    num += (tmp[c] + dpc[c] * step[c]).abs();
+                }
+                if num <= tol * den {
+                    return Ok((lcp, it as u32 + 1));
+                }
+            }
             cw.delta_prev.copy_from_slice(delta);
             for c in 0..delta.len() {
                 delta[c] += cw.step[c];
@@ -318,6 +333,38 @@ mod tests {
             df < 1e-5,
             "the two converged results differ by {df:.2e} of the force"
         );
+    }
+
+    /// A second coupled solve at the point of a converged one (same position, velocity and
+    /// speed, warm-started from its pressure and deflection) is done in one pass: the Newton
+    /// step's predicted pressure change is within the eq. 27 tolerance, so the pass that would
+    /// only confirm it is not made (without that test: two passes), and the forces are those
+    /// of the first solve to 1e-9.
+    #[test]
+    fn a_converged_point_is_confirmed_without_a_second_pass() {
+        let mut p = Params::default();
+        p.n_theta = 36;
+        p.n_z = 8;
+        p.thermal_on = false;
+        let mut m = Model::new(p).unwrap();
+        let c = m.core.params.clearance;
+        let omega = 100.0 * std::f64::consts::PI / 30.0;
+        let a = -std::f64::consts::FRAC_PI_2 + 20f64.to_radians();
+        let pos = [0.9 * c * a.cos(), 0.9 * c * a.sin()];
+        let mut st = m.state.clone();
+        let f0 =
+            m.ws.solver
+                .evaluate(&m.core, &mut st, pos, [0.0; 2], omega)
+                .unwrap();
+        assert!(f0.coupling_iterations >= 2, "{}", f0.coupling_iterations);
+        let f1 =
+            m.ws.solver
+                .evaluate(&m.core, &mut st, pos, [0.0; 2], omega)
+                .unwrap();
+        assert_eq!(f1.coupling_iterations, 1);
+        let w = f0.f_h[0].hypot(f0.f_h[1]);
+        let df = (f1.f_h[0] - f0.f_h[0]).hypot(f1.f_h[1] - f0.f_h[1]) / w;
+        assert!(df <= 1e-9, "forces differ by {df:e} of the film force");
     }
 
     /// One coupled solve of the full model (defaults) on an 8 × 2 grid from its initial
