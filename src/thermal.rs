@@ -107,6 +107,17 @@ pub const SOLVER_TOLERANCE: f64 = 1e-12;
 /// Iteration cap of BiCGSTAB before the direct LU takes over.
 pub const SOLVER_MAX_ITERATIONS: usize = 400;
 
+/// Where the iterative solve of a step's temperature increment starts
+/// ([`ThermalModel::step_from`]).
+#[derive(Clone, Copy, Debug)]
+pub enum InitialGuess {
+    /// ΔT = 0.
+    Zero,
+    /// The increment of this model's last solve (a repeat of a step with nearly the same heat
+    /// sources).
+    Last,
+}
+
 /// Temperature field [K]. Layouts: see the module header (shell `i + nθ(k + n_z l)`, film
 /// `i + nθ(k + n_z m)`, journal `kj + n_zj j`).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -1083,12 +1094,28 @@ impl ThermalModel {
         };
     }
 
-    /// One backward-Euler step of length dt [s]; state updated in place only on success.
+    /// One backward-Euler step of length dt [s]; state updated in place only on success. The
+    /// iterative solve starts from a zero increment ([`ThermalModel::step_from`] takes a guess).
     pub fn step(
         &mut self,
         state: &mut ThermalState,
         film: &FilmInput,
         dt: f64,
+    ) -> Result<(), String> {
+        self.step_from(state, film, dt, InitialGuess::Zero)
+    }
+
+    /// As [`ThermalModel::step`], the iterative solve of the increment started from `guess`.
+    /// The result is the same to the solver tolerance whatever the guess; a good guess saves
+    /// iterations. The guess is part of what determines the result bit for bit: a caller that
+    /// needs bit-identical replay uses `Last` only after a solve it made itself in the same
+    /// sequence.
+    pub fn step_from(
+        &mut self,
+        state: &mut ThermalState,
+        film: &FilmInput,
+        dt: f64,
+        guess: InitialGuess,
     ) -> Result<(), String> {
         self.check(state, film, dt)?;
         let g = &self.g;
@@ -1109,6 +1136,7 @@ impl ThermalModel {
         }
         self.prepare(film);
         self.write_matrix(dt);
+        self.initial_increment(guess);
         self.solve_increment()?;
         // T = T_old + ΔT
         for (r, (&d, &to)) in self
@@ -1173,7 +1201,17 @@ impl ThermalModel {
         Ok(())
     }
 
-    /// Solves A ΔT = b − A T_old for the increment (BiCGSTAB/ILU(0), direct LU if that fails).
+    /// The start of the increment's iterative solve, in `delta`.
+    fn initial_increment(&mut self, guess: InitialGuess) {
+        match guess {
+            InitialGuess::Zero => self.delta.iter_mut().for_each(|v| *v = 0.0),
+            // `delta` holds the increment of the last solve.
+            InitialGuess::Last => {}
+        }
+    }
+
+    /// Solves A ΔT = b − A T_old for the increment (BiCGSTAB/ILU(0) from the increment in
+    /// `delta`, direct LU if that fails).
     fn solve_increment(&mut self) -> Result<(), String> {
         let (rp, ci, a) = (&self.row_ptr, &self.col_idx, &self.values);
         // b − A T_old, in place in rhs
@@ -1181,7 +1219,6 @@ impl ThermalModel {
             let at: f64 = (rp[i]..rp[i + 1]).map(|q| a[q] * self.w.t_old[ci[q]]).sum();
             *r -= at;
         }
-        self.delta.iter_mut().for_each(|v| *v = 0.0);
         self.stats.steps += 1;
         let krylov_ok = self
             .krylov

@@ -9,7 +9,7 @@
 
 use journal_bearing::grid::Grid;
 use journal_bearing::params::Params;
-use journal_bearing::thermal::{FilmInput, ThermalModel, ThermalState};
+use journal_bearing::thermal::{FilmInput, InitialGuess, ThermalModel, ThermalState};
 use std::f64::consts::PI;
 
 mod common;
@@ -396,6 +396,43 @@ fn step_does_not_allocate_after_construction() {
     }
     let n = allocations() - before;
     assert_eq!(n, 0, "{n} allocations in 5 steps");
+}
+
+// ---------------------------------------------------------------- initial guess of the solve
+
+/// The start of the increment's iterative solve changes the work, not the result. Default
+/// grid, loaded film at 1000 rpm, 1 ms steps. Repeating a step with the same heat sources from
+/// the last increment (`Last`, what the eq. 28 check pass does) starts at the solution: at most
+/// one iteration, against ~9 from zero. Both give the same field to the solver tolerance
+/// (1e-12 of the step's power imbalance, ~1e-9 K here: bound 1e-7 K).
+#[test]
+fn the_initial_guess_saves_iterations_and_not_accuracy() {
+    let p = Params::default();
+    let (g, mut m) = setup(&p);
+    let f = Film::loaded(&p, &g, u_1000rpm(&p), 5e5);
+    let dt = 1e-3;
+    let mut start = m.initial_state();
+    for _ in 0..5 {
+        m.step(&mut start, &f.input(), dt).unwrap();
+    }
+    let mut run = |guess: InitialGuess| {
+        let mut t = start.clone();
+        m.step_from(&mut t, &f.input(), dt, guess).unwrap();
+        (t, m.solver_stats().last_iterations)
+    };
+    let (t_zero, it_zero) = run(InitialGuess::Zero);
+    let (t_last, it_last) = run(InitialGuess::Last);
+    eprintln!("iterations: zero {it_zero}, last {it_last}");
+    assert!(it_zero >= 5, "from zero: {it_zero} iterations");
+    assert!(it_last <= 1, "repeat from the last increment: {it_last} iterations");
+    for (a, b) in [
+        (&t_last.shell, &t_zero.shell),
+        (&t_last.film, &t_zero.film),
+        (&t_last.journal, &t_zero.journal),
+    ] {
+        let d = a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
+        assert!(d <= 1e-7, "fields differ by {d:e} K");
+    }
 }
 
 // ---------------------------------------------------------------- input checks

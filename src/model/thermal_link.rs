@@ -9,7 +9,7 @@ use super::state::State;
 use super::stats::StepStats;
 use super::Core;
 use crate::params::Params;
-use crate::thermal::{FilmInput, ThermalModel, ThermalState};
+use crate::thermal::{FilmInput, InitialGuess, ThermalModel, ThermalState};
 
 /// The heat model and its coupling buffers: contact heat flux per bore cell, film-mean
 /// temperature per cell, shell temperature rise per shell element, journal mean rise per axial
@@ -47,6 +47,17 @@ pub(crate) fn viscosity(p: &Params, t: f64) -> f64 {
     p.oil_viscosity * (p.oil_beta * (t - p.oil_reference_temperature)).exp()
 }
 
+/// Where a pass's heat solve starts: the first pass of a thermal step from a zero increment (so
+/// that a restored state steps bit-identically), the passes after it from the increment of the
+/// pass before (same step, nearly the same heat sources: about 3 BiCGSTAB iterations fewer of
+/// ~12 at the default grid). A start from the last step's rate, dt·r_prev, was tried and saved
+/// nothing: the film cells' quasi-steady temperatures follow the jitter of the heat sources.
+#[derive(Clone, Copy, PartialEq)]
+enum Pass {
+    First,
+    Repeat,
+}
+
 /// One backward-Euler heat step of length `dt` from the field at the start of the thermal step
 /// (`link.start`) into `st.thermal`, with the heat sources of the film of the last solve; returns
 /// the new T_max [K].
@@ -57,6 +68,7 @@ fn thermal_solve(
     st: &mut State,
     omega: f64,
     dt: f64,
+    pass: Pass,
 ) -> Result<f64, ModelError> {
     let p = &core.params;
     let u = omega * p.journal_radius();
@@ -75,8 +87,12 @@ fn thermal_solve(
         u,
         q_contact: &link.q_contact,
     };
+    let guess = match pass {
+        Pass::First => InitialGuess::Zero,
+        Pass::Repeat => InitialGuess::Last,
+    };
     link.model
-        .step(&mut st.thermal, &film, dt)
+        .step_from(&mut st.thermal, &film, dt, guess)
         .map_err(|e| failed(st.time, Failure::ThermalStep(e.to_string())))?;
     Ok(link.model.max_temperature(&st.thermal))
 }
@@ -133,7 +149,8 @@ pub(crate) fn thermal_update(
     let mut t_max_prev = f64::NAN;
     let max_it = p.max_coupling_iterations.max(2);
     for it in 0..max_it {
-        let t_max = thermal_solve(core, link, solver, st, omega, dt)?;
+        let pass = if it == 0 { Pass::First } else { Pass::Repeat };
+        let t_max = thermal_solve(core, link, solver, st, omega, dt, pass)?;
         stats.thermal_solves += 1;
         apply_temperatures(core, link, solver, st);
         // The film with the new temperatures, viscosity and clearance.
@@ -185,7 +202,7 @@ pub(crate) fn heat_update(
     let p = &core.params;
     let dt = st.thermal_pending;
     save_start(link, st);
-    let mut t_max = thermal_solve(core, link, solver, st, omega, dt)?;
+    let mut t_max = thermal_solve(core, link, solver, st, omega, dt, Pass::First)?;
     stats.thermal_solves += 1;
     apply_temperatures(core, link, solver, st);
     let max_it = p.max_coupling_iterations.max(2);
@@ -194,7 +211,7 @@ pub(crate) fn heat_update(
         stats.thermal_film_solves += 1;
         stats.coupling_passes += u64::from(st.forces.coupling_iterations);
         swap_fields(&mut link.iterate, &mut st.thermal);
-        let t_check = thermal_solve(core, link, solver, st, omega, dt)?;
+        let t_check = thermal_solve(core, link, solver, st, omega, dt, Pass::Repeat)?;
         stats.thermal_solves += 1;
         if ((t_check - t_max) / t_check).abs() <= p.thermal_tolerance {
             swap_fields(&mut link.iterate, &mut st.thermal);
