@@ -289,18 +289,25 @@ mod tests {
     use crate::model::Model;
     use crate::params::Params;
 
-    /// Passes and forces of one coupled solve at a point 0.2 % of the clearance away from a
-    /// converged one (a time step's move), in mixed lubrication: rough, elastic, 36 × 8,
-    /// ε = 1.0 at 100 rpm (asperity contact at the minimum film), default eq. 27 tolerance.
-    fn passes(method: CouplingMethod) -> (u32, [f64; 2]) {
+    /// The isothermal mixed-EHL model (rough, elastic) on 36 × 8, its clearance [m], 100 rpm
+    /// [rad/s] and the angle [rad] 20° past the bottom in the direction of rotation.
+    fn mixed_36x8() -> (Model, f64, f64, f64) {
         let mut p = Params::default();
         p.n_theta = 36;
         p.n_z = 8;
         p.thermal_on = false;
-        let mut m = Model::new(p).unwrap();
+        let m = Model::new(p).unwrap();
         let c = m.core.params.clearance;
         let omega = 100.0 * std::f64::consts::PI / 30.0;
         let a = -std::f64::consts::FRAC_PI_2 + 20f64.to_radians();
+        (m, c, omega, a)
+    }
+
+    /// Passes and forces of one coupled solve at a point 0.2 % of the clearance away from a
+    /// converged one (a time step's move), in mixed lubrication: rough, elastic, 36 × 8,
+    /// ε = 1.0 at 100 rpm (asperity contact at the minimum film), default eq. 27 tolerance.
+    fn passes(method: CouplingMethod) -> (u32, [f64; 2]) {
+        let (mut m, c, omega, a) = mixed_36x8();
         let pos0 = [c * a.cos(), c * a.sin()];
         let mut st = m.state.clone();
         m.ws.solver
@@ -342,14 +349,7 @@ mod tests {
     /// of the first solve to 1e-9.
     #[test]
     fn a_converged_point_is_confirmed_without_a_second_pass() {
-        let mut p = Params::default();
-        p.n_theta = 36;
-        p.n_z = 8;
-        p.thermal_on = false;
-        let mut m = Model::new(p).unwrap();
-        let c = m.core.params.clearance;
-        let omega = 100.0 * std::f64::consts::PI / 30.0;
-        let a = -std::f64::consts::FRAC_PI_2 + 20f64.to_radians();
+        let (mut m, c, omega, a) = mixed_36x8();
         let pos = [0.9 * c * a.cos(), 0.9 * c * a.sin()];
         let mut st = m.state.clone();
         let f0 =
