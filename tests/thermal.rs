@@ -424,13 +424,20 @@ fn the_initial_guess_saves_iterations_and_not_accuracy() {
     let (t_last, it_last) = run(InitialGuess::Last);
     eprintln!("iterations: zero {it_zero}, last {it_last}");
     assert!(it_zero >= 5, "from zero: {it_zero} iterations");
-    assert!(it_last <= 1, "repeat from the last increment: {it_last} iterations");
+    assert!(
+        it_last <= 1,
+        "repeat from the last increment: {it_last} iterations"
+    );
     for (a, b) in [
         (&t_last.shell, &t_zero.shell),
         (&t_last.film, &t_zero.film),
         (&t_last.journal, &t_zero.journal),
     ] {
-        let d = a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
+        let d = a
+            .iter()
+            .zip(b)
+            .map(|(x, y)| (x - y).abs())
+            .fold(0.0, f64::max);
         assert!(d <= 1e-7, "fields differ by {d:e} K");
     }
 }
