@@ -404,7 +404,8 @@ fn step_does_not_allocate_after_construction() {
 /// grid, loaded film at 1000 rpm, 1 ms steps. Repeating a step with the same heat sources from
 /// the last increment (`Last`, what the eq. 28 check pass does) starts at the solution: at most
 /// one iteration, against ~9 from zero. Both give the same field to the solver tolerance
-/// (1e-12 of the step's power imbalance, ~1e-9 K here: bound 1e-7 K).
+/// (1e-12 of the step's power imbalance, below 1e-9 K here: the bound; measured 0, the repeat
+/// taking no iteration).
 #[test]
 fn the_initial_guess_saves_iterations_and_not_accuracy() {
     let p = Params::default();
@@ -438,7 +439,7 @@ fn the_initial_guess_saves_iterations_and_not_accuracy() {
             .zip(b)
             .map(|(x, y)| (x - y).abs())
             .fold(0.0, f64::max);
-        assert!(d <= 1e-7, "fields differ by {d:e} K");
+        assert!(d <= 1e-9, "fields differ by {d:e} K");
     }
 }
 

@@ -13,12 +13,17 @@
 //! [`MAX_BACKTRACKS`] halvings in a row the remaining passes fall back to the Anderson-
 //! accelerated fixed point (Walker & Ni 2011), which needs no derivatives. The method is an
 //! internal switch ([`CouplingMethod`]) so that tests can compare the two.
+//!
+//! The eq. 27 test ends the iteration on either of two measures: the pressure change between
+//! two successive passes (the paper's), or the change the next pass would make, predicted by
+//! the Newton step as Σ|J Δ| / Σ|p + p_c| (one more back-substitution), which saves the pass
+//! that would only confirm a converged pressure (docs/model.md §6).
 #![forbid(unsafe_code)]
 
 use super::error::{failed, Failure, ModelError};
 use super::film::FilmWork;
 use super::forces::integrate_forces;
-use super::jacobians::{contact_derivative, coupled_operator, pressure_response};
+use super::jacobians::{contact_derivative, coupled_operator, total_pressure_response};
 use super::state::{FilmForces, State};
 use super::Core;
 use crate::anderson::Anderson;
@@ -258,12 +263,9 @@ impl FilmSolver {
                 // already the converged one to that tolerance, and the pass that would only
                 // confirm it is saved. The deflection stays the one this pressure was solved
                 // with, so that film, pressure and forces are those of one solve.
-                pressure_response(film, step, tmp);
-                let mut num = 0.0;
-                for c in 0..tmp.len() {
-                    num += (tmp[c] + dpc[c] * step[c]).abs();
-                }
-                if num <= tol * den {
+                total_pressure_response(film, dpc, step, tmp);
+                let predicted: f64 = tmp.iter().map(|v| v.abs()).sum();
+                if predicted <= tol * den {
                     return Ok((lcp, it as u32 + 1));
                 }
             }
@@ -345,8 +347,9 @@ mod tests {
     /// A second coupled solve at the point of a converged one (same position, velocity and
     /// speed, warm-started from its pressure and deflection) is done in one pass: the Newton
     /// step's predicted pressure change is within the eq. 27 tolerance, so the pass that would
-    /// only confirm it is not made (without that test: two passes), and the forces are those
-    /// of the first solve to 1e-9.
+    /// only confirm it is not made (without that test: two passes). The one pass re-solves the
+    /// film at the same deflection from the same pressure, so the forces are those of the
+    /// first solve to round-off (bound 1e-12 of the film force; measured 0).
     #[test]
     fn a_converged_point_is_confirmed_without_a_second_pass() {
         let (mut m, c, omega, a) = mixed_36x8();
@@ -364,7 +367,7 @@ mod tests {
         assert_eq!(f1.coupling_iterations, 1);
         let w = f0.f_h[0].hypot(f0.f_h[1]);
         let df = (f1.f_h[0] - f0.f_h[0]).hypot(f1.f_h[1] - f0.f_h[1]) / w;
-        assert!(df <= 1e-9, "forces differ by {df:e} of the film force");
+        assert!(df <= 1e-12, "forces differ by {df:e} of the film force");
     }
 
     /// One coupled solve of the full model (defaults) on an 8 × 2 grid from its initial

@@ -116,8 +116,22 @@ pub(crate) fn pressure_response(film: &mut FilmWork, dh: &[f64], out: &mut [f64]
     film.reynolds.solve_perturbation(out);
 }
 
-/// y = (I − G J) v, J v = S v + p_c'·v (the linearised load–deformation map; S from the
-/// film's last linearisation).
+/// out = J dh = S dh + p_c'·dh: the response of the total (fluid + contact) pressure to a film
+/// change, `dpc` the contact-pressure derivative ∂p_c/∂h per cell.
+pub(crate) fn total_pressure_response(
+    film: &mut FilmWork,
+    dpc: &[f64],
+    dh: &[f64],
+    out: &mut [f64],
+) {
+    pressure_response(film, dh, out);
+    for c in 0..out.len() {
+        out[c] += dpc[c] * dh[c];
+    }
+}
+
+/// y = (I − G J) v with J of [`total_pressure_response`] (the linearised load–deformation map;
+/// S from the film's last linearisation).
 pub(crate) fn coupled_operator(
     film: &mut FilmWork,
     shell: &ElasticShell,
@@ -126,10 +140,7 @@ pub(crate) fn coupled_operator(
     v: &[f64],
     y: &mut [f64],
 ) {
-    pressure_response(film, v, tmp);
-    for c in 0..tmp.len() {
-        tmp[c] += dpc[c] * v[c];
-    }
+    total_pressure_response(film, dpc, v, tmp);
     shell.deflection(tmp, y);
     for c in 0..y.len() {
         y[c] = v[c] - y[c];

@@ -47,20 +47,14 @@ pub(crate) fn viscosity(p: &Params, t: f64) -> f64 {
     p.oil_viscosity * (p.oil_beta * (t - p.oil_reference_temperature)).exp()
 }
 
-/// Where a pass's heat solve starts: the first pass of a thermal step from a zero increment (so
-/// that a restored state steps bit-identically), the passes after it from the increment of the
-/// pass before (same step, nearly the same heat sources: about 3 BiCGSTAB iterations fewer of
-/// ~12 at the default grid). A start from the last step's rate, dt·r_prev, was tried and saved
-/// nothing: the film cells' quasi-steady temperatures follow the jitter of the heat sources.
-#[derive(Clone, Copy, PartialEq)]
-enum Pass {
-    First,
-    Repeat,
-}
-
 /// One backward-Euler heat step of length `dt` from the field at the start of the thermal step
 /// (`link.start`) into `st.thermal`, with the heat sources of the film of the last solve; returns
-/// the new T_max [K].
+/// the new T_max [K]. `guess`: the first pass of a thermal step starts its solve from a zero
+/// increment (so that a restored state steps bit-identically), the passes after it from the
+/// increment of the pass before (`Last`: same step, nearly the same heat sources, about 3
+/// BiCGSTAB iterations fewer of ~12 at the default grid). A start from the last step's rate,
+/// dt·r_prev, was tried and saved nothing: the film cells' quasi-steady temperatures follow the
+/// jitter of the heat sources.
 fn thermal_solve(
     core: &Core,
     link: &mut ThermalLink,
@@ -68,7 +62,7 @@ fn thermal_solve(
     st: &mut State,
     omega: f64,
     dt: f64,
-    pass: Pass,
+    guess: InitialGuess,
 ) -> Result<f64, ModelError> {
     let p = &core.params;
     let u = omega * p.journal_radius();
@@ -86,10 +80,6 @@ fn thermal_solve(
         phi_z: &solver.film.flow.phi_z,
         u,
         q_contact: &link.q_contact,
-    };
-    let guess = match pass {
-        Pass::First => InitialGuess::Zero,
-        Pass::Repeat => InitialGuess::Last,
     };
     link.model
         .step_from(&mut st.thermal, &film, dt, guess)
@@ -149,8 +139,12 @@ pub(crate) fn thermal_update(
     let mut t_max_prev = f64::NAN;
     let max_it = p.max_coupling_iterations.max(2);
     for it in 0..max_it {
-        let pass = if it == 0 { Pass::First } else { Pass::Repeat };
-        let t_max = thermal_solve(core, link, solver, st, omega, dt, pass)?;
+        let guess = if it == 0 {
+            InitialGuess::Zero
+        } else {
+            InitialGuess::Last
+        };
+        let t_max = thermal_solve(core, link, solver, st, omega, dt, guess)?;
         stats.thermal_solves += 1;
         apply_temperatures(core, link, solver, st);
         // The film with the new temperatures, viscosity and clearance.
@@ -202,7 +196,7 @@ pub(crate) fn heat_update(
     let p = &core.params;
     let dt = st.thermal_pending;
     save_start(link, st);
-    let mut t_max = thermal_solve(core, link, solver, st, omega, dt, Pass::First)?;
+    let mut t_max = thermal_solve(core, link, solver, st, omega, dt, InitialGuess::Zero)?;
     stats.thermal_solves += 1;
     apply_temperatures(core, link, solver, st);
     let max_it = p.max_coupling_iterations.max(2);
@@ -211,7 +205,7 @@ pub(crate) fn heat_update(
         stats.thermal_film_solves += 1;
         stats.coupling_passes += u64::from(st.forces.coupling_iterations);
         swap_fields(&mut link.iterate, &mut st.thermal);
-        let t_check = thermal_solve(core, link, solver, st, omega, dt, Pass::Repeat)?;
+        let t_check = thermal_solve(core, link, solver, st, omega, dt, InitialGuess::Last)?;
         stats.thermal_solves += 1;
         if ((t_check - t_max) / t_check).abs() <= p.thermal_tolerance {
             swap_fields(&mut link.iterate, &mut st.thermal);
