@@ -109,8 +109,8 @@ fn a_speed_jump_from_rest_to_the_maximum_runs_or_ends_cleanly() {
 /// Ten seconds at rest under the load (first internal step 1 ms):
 /// contact keeps carrying the load, the journal settles instead of drifting, and almost nothing
 /// heats: without sliding the only heat is the viscous dissipation of the squeeze flow while
-/// the journal settles; asperity friction heat needs sliding. (The first simulated second costs
-/// sub-µs steps while the journal crosses the squeeze film's kink, docs/model.md §10.)
+/// the journal settles; asperity friction heat needs sliding. (In the first simulated second
+/// the journal settles across the squeeze film's kink, docs/model.md §10: about 2300 steps.)
 #[test]
 fn a_long_stand_still_stays_put() {
     let f = initialised(&[

@@ -101,19 +101,68 @@ fn solver_statistics_of_a_short_run_are_pinned() {
     assert_eq!(
         stats,
         StepStats {
-            steps_accepted: 94,
-            steps_rejected: 19,
+            steps_accepted: 72,
+            steps_rejected: 8,
             steps_failed: 0,
             steps_forced: 0,
-            reynolds_solves: 513,
-            coupling_passes: 493,
-            stiffness_updates: 26,
+            kink_retries: 1,
+            reynolds_solves: 382,
+            coupling_passes: 373,
+            stiffness_updates: 15,
             thermal_steps: 14,
             thermal_rejected: 3,
             thermal_solves: 34,
             thermal_film_solves: 17,
         }
     );
+}
+
+/// The squeeze film's kink: on the 8 x 2 grid (rigid, isothermal) the journal at rest in
+/// contact presses, in the first milliseconds of the start-up, into a film cell that is
+/// cavitated at the step start, where the damping is about six orders of magnitude above the
+/// start's (measured: 2e3 against 9e9 N s/m). Without the retry of a rejected step with its
+/// second stage's damping the controller held the steps near 0.1 µs: 68 224 accepted and
+/// 33 376 rejected steps for these 4 ms (measured before the retry existed); with it 2761
+/// accepted. The bound of 10 000 steps sits between the two. Accuracy: the journal centre at
+/// every output point within 1e-3 of the clearance of a run at tolerances x 0.01, ten times
+/// inside the orbit accuracy the default tolerances promise (1 % of the clearance, the
+/// fine-reference test above). Measured: 3.9e-5 of the clearance (1.56 solver.atol) with the
+/// retry, 0.74e-5 without it (its 46 177 micro-steps are each far more accurate than asked).
+#[test]
+fn the_squeeze_film_kink_costs_no_micro_steps() {
+    let tiny = |scale: f64| {
+        let d = Params::default();
+        Params {
+            n_theta: 8,
+            n_z: 2,
+            n_r_shell: 1,
+            n_film: 1,
+            n_r_journal: 1,
+            elastic_on: false,
+            thermal_on: false,
+            rtol: d.rtol * scale,
+            atol: d.atol * scale,
+            atol_velocity: d.atol_velocity * scale,
+            ..d
+        }
+    };
+    let (rows, stats) = startup(tiny(1.0), 4e-3);
+    let (fine, fine_stats) = startup(tiny(0.01), 4e-3);
+    assert!(stats.kink_retries >= 1, "{stats:?}");
+    assert!(stats.steps_accepted < 10_000, "{stats:?}");
+    let c = Params::default().clearance;
+    for (r, f) in rows.iter().zip(&fine) {
+        let dx = r.outputs.journal_x - f.outputs.journal_x;
+        let dy = r.outputs.journal_y - f.outputs.journal_y;
+        let d = dx.hypot(dy);
+        assert!(
+            d <= 1e-3 * c,
+            "t = {} s: {:e} C from the fine run",
+            r.time,
+            d / c
+        );
+    }
+    println!("{stats:?}\nfine: {fine_stats:?}");
 }
 
 /// A communication step of 1e10 s at constant speed from the isothermal steady equilibrium at

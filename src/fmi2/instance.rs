@@ -615,7 +615,7 @@ impl Instance {
                         fmi2OK,
                         Cat::Solver,
                         &format!(
-                            "{F}: reached t = {} s; internal steps {} accepted, {} rejected, {} failed; \
+                            "{F}: reached t = {} s; internal steps {} accepted, {} rejected ({} retried at the squeeze film's kink), {} failed; \
                              {} Reynolds solves, {} coupling passes, {} stiffness updates; \
                              thermal steps {} accepted, {} rejected ({} heat solves, {} film re-solves); \
                              last solve: {} active-set and {} coupling iterations; \
@@ -623,6 +623,7 @@ impl Instance {
                             self.time,
                             st.steps_accepted,
                             st.steps_rejected,
+                            st.kink_retries,
                             st.steps_failed,
                             st.reynolds_solves,
                             st.coupling_passes,

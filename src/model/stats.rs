@@ -16,6 +16,8 @@ pub struct StepStats {
     pub steps_failed: u64,
     /// Internal steps taken at the minimum step with an error estimate above the tolerance.
     pub steps_forced: u64,
+    /// Rejected steps retried with the damping of their second stage (the squeeze film's kink).
+    pub kink_retries: u64,
     /// Reynolds complementarity solves (every coupled pass, stiffness and check included).
     pub reynolds_solves: u64,
     /// Passes of the load–deformation iteration (paper eq. 27) summed over the film solves.
@@ -38,6 +40,7 @@ impl AddAssign for StepStats {
         self.steps_rejected += o.steps_rejected;
         self.steps_failed += o.steps_failed;
         self.steps_forced += o.steps_forced;
+        self.kink_retries += o.kink_retries;
         self.reynolds_solves += o.reynolds_solves;
         self.coupling_passes += o.coupling_passes;
         self.stiffness_updates += o.stiffness_updates;

@@ -61,6 +61,11 @@ const GROW_MAX: f64 = 4.0;
 const SHRINK_MIN: f64 = 0.2;
 const SAFETY: f64 = 0.9;
 
+/// A rejected step whose second stage's damping exceeds its start's by more than this factor
+/// crossed the squeeze film's kink (a smooth change over one step moves the damping by
+/// percents, a cell turning from cavitated to pressurised by orders of magnitude).
+const KINK_RATIO: f64 = 10.0;
+
 /// The step-size factor for a scaled error estimate (order of the estimate: 1, so local
 /// error ∝ h²).
 fn step_factor(err: f64) -> f64 {
@@ -224,7 +229,10 @@ fn advance_fixed(
 
 /// One ROS2 step of length h from st: on success the journal position and velocity of st are
 /// the step's result (time, forces and outputs not yet updated) and the scaled error estimate
-/// is returned; the film of the workspace is that of the second stage (time t + h).
+/// is returned with the damping of the iteration matrix (that of the start's film, or
+/// `w_damping` where given: see [`journal_until`]); the film of the workspace is that of the
+/// second stage (time t + h).
+#[allow(clippy::too_many_arguments)]
 fn ros2_attempt(
     core: &Core,
     ws: &mut Workspace,
@@ -232,8 +240,9 @@ fn ros2_attempt(
     h: f64,
     inputs: &StepInputs,
     t_comm: f64,
+    w_damping: Option<&Matrix2<f64>>,
     stats: &mut StepStats,
-) -> Result<f64, ModelError> {
+) -> Result<(f64, Matrix2<f64>), ModelError> {
     let p = &core.params;
     let m = p.journal_mass;
     let t0 = st.time;
@@ -241,6 +250,7 @@ fn ros2_attempt(
     let omega1 = speed_at(inputs, t_comm, t0 + h);
     let (f0, reused) = start_forces(core, ws, st, omega0, stats)?;
     let (k, d, f_omega) = jacobians(core, ws, st, (&f0, reused), omega0, stats)?;
+    let d = w_damping.copied().unwrap_or(d);
     let y0: Y = [st.pos[0], st.pos[1], st.vel[0], st.vel[1]];
     let rate = if omega1 > 0.0 { inputs.speed_rate } else { 0.0 };
     let ft: Y = [0.0, 0.0, f_omega[0] * rate / m, f_omega[1] * rate / m];
@@ -275,7 +285,7 @@ fn ros2_attempt(
     check_journal(core, &y1, t0)?;
     st.pos = [y1[0], y1[1]];
     st.vel = [y1[2], y1[3]];
-    Ok(error_norm(&y0, &y1, &e, p.rtol, p.atol, p.atol_velocity))
+    Ok((error_norm(&y0, &y1, &e, p.rtol, p.atol, p.atol_velocity), d))
 }
 
 /// The warm start of the second stage's load–deformation iteration (at t + h): the
@@ -351,6 +361,8 @@ fn journal_until(
 ) -> Result<(), ModelError> {
     let p = &core.params;
     let mut rejected = false;
+    // The damping of the iteration matrix of a retry after the squeeze film's kink.
+    let mut w_damping: Option<Matrix2<f64>> = None;
     while st.time < t_target {
         let remaining = t_target - st.time;
         let proposed = st.h_next;
@@ -367,17 +379,19 @@ fn journal_until(
         // cannot be met at that resolution; typically the squeeze-film layer right after an
         // input jump): counted as forced. Only a failing solve at the minimum step fails.
         let forced = h <= p.min_internal_step * (1.0 + 1e-9);
-        let attempt = ros2_attempt(core, ws, st, h, inputs, t_comm, stats).and_then(|err| {
-            if err <= 1.0 || forced {
-                st.time = if last { t_target } else { t0 + h };
-                if !(last && heat) {
-                    finish(core, ws, st, speed_at(inputs, t_comm, st.time), stats)?;
+        let attempt = ros2_attempt(core, ws, st, h, inputs, t_comm, w_damping.as_ref(), stats)
+            .and_then(|(err, d_used)| {
+                if err <= 1.0 || forced {
+                    st.time = if last { t_target } else { t0 + h };
+                    if !(last && heat) {
+                        finish(core, ws, st, speed_at(inputs, t_comm, st.time), stats)?;
+                    }
                 }
-            }
-            Ok(err)
-        });
+                Ok((err, d_used))
+            });
         match attempt {
-            Ok(err) if err <= 1.0 || forced => {
+            Ok((err, _)) if err <= 1.0 || forced => {
+                w_damping = None;
                 stats.steps_accepted += 1;
                 st.delta_prev.copy_from_slice(&backup.delta_e);
                 st.h_prev = h;
@@ -397,7 +411,16 @@ fn journal_until(
                     h_new
                 };
             }
-            Ok(err) => {
+            Ok((err, d_used)) => {
+                // The squeeze film's kink: a step whose second stage pressed the journal into
+                // film that was cavitated at its start meets a damping orders of magnitude
+                // above the start's, which the iteration matrix did not see; the retry takes
+                // the second stage's damping (the film of the workspace is that stage's).
+                let (d2, _) = damping(core, &mut ws.solver.film, &mut ws.jac);
+                if d2.norm() > KINK_RATIO * d_used.norm() {
+                    w_damping = Some(d2);
+                    stats.kink_retries += 1;
+                }
                 st.copy_from(backup);
                 stats.steps_rejected += 1;
                 rejected = true;
