@@ -11,7 +11,10 @@
 //!   whose error estimate exceeds 1 is rejected and retried smaller, down to
 //!   `solver.min_internal_step`, where it is taken (counted as forced: the tolerance cannot be
 //!   met at that resolution, typically in the squeeze-film layer right after an input jump);
-//!   one whose solve fails is retried at a quarter of the step; a rejected heat step redoes its
+//!   one whose solve fails is retried at a quarter of the step; a rejected step whose second
+//!   stage met a damping more than [`KINK_RATIO`] times its start's (the squeeze film's kink: a
+//!   cell cavitated at the start turned pressurised) is retried with that damping in its
+//!   iteration matrix (see [`journal_until`]); a rejected heat step redoes its
 //!   interval (journal steps included) with a smaller one. The communication step fails
 //!   (Discard) only when a solve still fails below the minimum step.
 //! - **Fixed steps** (`solver.integrator` 0 = RK4, 1 = linearly implicit Euler): the internal
