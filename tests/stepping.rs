@@ -121,8 +121,8 @@ fn solver_statistics_of_a_short_run_are_pinned() {
 /// contact presses, in the first milliseconds of the start-up, into a film cell that is
 /// cavitated at the step start, where the damping is about six orders of magnitude above the
 /// start's (measured: 2e3 against 9e9 N s/m). Without the retry of a rejected step with its
-/// second stage's damping the controller held the steps near 0.1 µs: 68 224 accepted and
-/// 33 376 rejected steps for these 4 ms (measured before the retry existed); with it 2761
+/// second stage's damping the controller held the steps near 0.1 µs: 46 177 accepted and
+/// 22 513 rejected steps for these 4 ms (measured with the retry switched off); with it 2899
 /// accepted. The bound of 10 000 steps sits between the two. Accuracy: the journal centre at
 /// every output point within 1e-3 of the clearance of a run at tolerances x 0.01, ten times
 /// inside the orbit accuracy the default tolerances promise (1 % of the clearance, the
