@@ -124,10 +124,11 @@ fn solver_statistics_of_a_short_run_are_pinned() {
 /// second stage's damping the controller held the steps near 0.1 µs: 46 177 accepted and
 /// 22 513 rejected steps for these 4 ms (measured with the retry switched off); with it 2899
 /// accepted. The bound of 10 000 steps sits between the two. Accuracy: the journal centre at
-/// every output point within 1e-3 of the clearance of a run at tolerances x 0.01, ten times
-/// inside the orbit accuracy the default tolerances promise (1 % of the clearance, the
-/// fine-reference test above). Measured: 3.9e-5 of the clearance (1.56 solver.atol) with the
-/// retry, 0.74e-5 without it (its 46 177 micro-steps are each far more accurate than asked).
+/// every output point within 4 solver.atol (4e-9 m, 1e-4 of the clearance) of a run at
+/// tolerances x 0.01. The error control holds each step's local position error to about atol;
+/// over these 4 ms the global error measured 1.56 atol with the retry and 0.3 atol without it
+/// (its 46 177 micro-steps are each far more accurate than asked), so a retry that bought its
+/// speed with a few times more error fails here.
 #[test]
 fn the_squeeze_film_kink_costs_no_micro_steps() {
     let tiny = |scale: f64| {
@@ -150,16 +151,16 @@ fn the_squeeze_film_kink_costs_no_micro_steps() {
     let (fine, fine_stats) = startup(tiny(0.01), 4e-3);
     assert!(stats.kink_retries >= 1, "{stats:?}");
     assert!(stats.steps_accepted < 10_000, "{stats:?}");
-    let c = Params::default().clearance;
+    let atol = Params::default().atol;
     for (r, f) in rows.iter().zip(&fine) {
         let dx = r.outputs.journal_x - f.outputs.journal_x;
         let dy = r.outputs.journal_y - f.outputs.journal_y;
         let d = dx.hypot(dy);
         assert!(
-            d <= 1e-3 * c,
-            "t = {} s: {:e} C from the fine run",
+            d <= 4.0 * atol,
+            "t = {} s: {:.2} atol from the fine run",
             r.time,
-            d / c
+            d / atol
         );
     }
     println!("{stats:?}\nfine: {fine_stats:?}");
