@@ -87,8 +87,16 @@ run_module() { # module, extra cargo-mutants args...
     [ ${#fa[@]} -gt 0 ] || return 0
     echo "mutants.sh: $m (tests: ${TESTS[$m]})" >&2
     mkdir -p "target/mutants/$m"
+    # The test targets (before ` -- `) go to every cargo command, so that a mutant's build
+    # (`cargo test --no-run`) compiles and links only them, not all 21 integration tests (a
+    # `--lib` module's mutant, `dynamics`: 1.2–2 s of build instead of 18–35 s, the whole
+    # module of 151 mutants in 8 minutes); the filter (after it) goes to the test binaries.
+    local sel=${TESTS[$m]%% -- *} filter="" t
+    [ "$sel" != "${TESTS[$m]}" ] && filter=${TESTS[$m]#* -- }
+    local cargo_args=()
+    for t in $sel; do cargo_args+=("--cargo-arg=$t"); done
     # shellcheck disable=SC2086
-    $NICE cargo mutants "${common[@]}" "${fa[@]}" --output "target/mutants/$m" --build-timeout 300 "$@" -- ${TESTS[$m]}
+    $NICE cargo mutants "${common[@]}" "${fa[@]}" "${cargo_args[@]}" --output "target/mutants/$m" --build-timeout 300 "$@" -- -- $filter
 }
 
 status=0
