@@ -384,6 +384,77 @@ mod tests {
         );
     }
 
+    /// One ROS2 step of the velocity's scalar test equation v' = λv (K = 0, D/m = λ) multiplies
+    /// v by the method's stability function R(z) = (1 + (1 − 2γ)z + (γ² − 2γ + ½)z²)/(1 − γz)²,
+    /// z = hλ (Hairer–Wanner IV.7; Verwer et al. 1999). The z² coefficient vanishes for both
+    /// roots γ = 1 ± 1/√2 (both L-stable); the documented choice 1 + 1/√2 gives R(−1) = (2 +
+    /// √2)/(2 + 1/√2)² = 0.46589, the other root 0.35044. The position follows from x' = v.
+    #[test]
+    fn ros2_step_is_the_stability_function_of_gamma_one_plus_one_over_root_two() {
+        let g = 1.0 + std::f64::consts::FRAC_1_SQRT_2;
+        let r_of = |z: f64| (1.0 + (1.0 - 2.0 * g) * z) / (1.0 - g * z).powi(2);
+        assert!((r_of(-1.0) - 0.46589).abs() < 1e-5, "{}", r_of(-1.0));
+        let m = 3.0;
+        for (lambda, h) in [(-10.0, 0.1), (-1e4, 0.01), (-0.5, 0.2)] {
+            let d = Matrix2::new(m * lambda, 0.0, 0.0, m * lambda);
+            let f = |y: &Y| [y[2], y[3], lambda * y[2], lambda * y[3]];
+            let y = [0.0, 0.0, 1.0, -2.0];
+            let r = Ros2::new(&Matrix2::zeros(), &d, m, h).unwrap();
+            let k1 = r.stage1(&f(&y), &[0.0; 4]).unwrap();
+            let k2 = r
+                .stage2(&f(&r.stage2_point(&y, &k1)), &k1, &[0.0; 4])
+                .unwrap();
+            let (y1, _) = r.solution(&y, &k1, &k2);
+            let expect = r_of(h * lambda);
+            assert!((y1[2] - expect).abs() < 1e-13, "{} vs {expect}", y1[2]);
+            assert!(
+                (y1[3] + 2.0 * expect).abs() < 2e-13,
+                "{} vs {}",
+                y1[3],
+                -2.0 * expect
+            );
+        }
+    }
+
+    /// A stiff spring (ω = 1e4 /s) at 100 × the RK4 step limit (hω = 100): with K in the
+    /// iteration matrix ROS2 is L-stable and damps the unresolved oscillation out (measured:
+    /// 1.5e-21 of the start after 10 steps); without it (J = 0: the W-method's order kept, not
+    /// its stability) the same steps blow up (4e81). The first guards that `jacobian` puts K/m
+    /// where the force's position derivative belongs.
+    #[test]
+    fn a_stiff_spring_is_stable_only_with_its_stiffness_in_the_iteration_matrix() {
+        let (m, k, h) = (2.0, 2e8, 1e-2);
+        let run = |km: Matrix2<f64>| {
+            let f = |y: &Y| [y[2], y[3], -k * y[0] / m, -k * y[1] / m];
+            let mut y = [1.0, -0.5, 0.0, 0.0];
+            for _ in 0..10 {
+                let r = Ros2::new(&km, &Matrix2::zeros(), m, h).unwrap();
+                let k1 = r.stage1(&f(&y), &[0.0; 4]).unwrap();
+                let k2 = r
+                    .stage2(&f(&r.stage2_point(&y, &k1)), &k1, &[0.0; 4])
+                    .unwrap();
+                y = r.solution(&y, &k1, &k2).0;
+            }
+            y[0].abs().max(y[1].abs())
+        };
+        let stable = run(Matrix2::new(-k, 0.0, 0.0, -k));
+        assert!(stable <= 1.0, "{stable}");
+        let explicit = run(Matrix2::zeros());
+        assert!(explicit > 1e10, "{explicit}");
+    }
+
+    /// The scaled RMS norm, by hand: tolerances atol_pos = 1, atol_vel = 3, rtol = 0.5; the
+    /// scales are 1 + 0.5·3 = 2.5, 1 + 0.5·2 = 2, 3 + 0.5·6 = 6 and 3 (the larger magnitude of
+    /// y0, y1 each time); the scaled errors 2, −1, 1, 0: √((4 + 1 + 1 + 0)/4) = √1.5.
+    #[test]
+    fn error_norm_scales_each_component_by_its_own_tolerance() {
+        let y0 = [1.0, -2.0, 4.0, 0.0];
+        let y1 = [3.0, 0.0, -6.0, 0.0];
+        let err = [5.0, -2.0, 6.0, 0.0];
+        let n = error_norm(&y0, &y1, &err, 0.5, 1.0, 3.0);
+        assert!((n - 1.5f64.sqrt()).abs() < 1e-15, "{n}");
+    }
+
     /// RK4 on the non-autonomous y' = (t³, 0, 0, 0): the stages at t, t + Δt/2 and t + Δt
     /// make the step Simpson's rule, exact for a cubic: y(t₁) − y(t₀) = (t₁⁴ − t₀⁴)/4.
     #[test]
