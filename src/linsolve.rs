@@ -419,6 +419,20 @@ mod tests {
                 x_true[i]
             );
         }
+        // `iterations` counts the operator applications (the restarts' residuals included),
+        // and `max_iterations` caps them.
+        let calls = std::cell::Cell::new(0);
+        let counted = |v: &[f64], y: &mut [f64]| {
+            calls.set(calls.get() + 1);
+            apply(v, y)
+        };
+        let info = g.solve(counted, |_| {}, &b, &mut x, 1e-12, 1000);
+        assert_eq!(info.iterations, calls.get());
+        assert!(info.iterations > 5, "{info:?}");
+        calls.set(0);
+        let info = g.solve(counted, |_| {}, &b, &mut x, 1e-12, 3);
+        assert_eq!((info.iterations, calls.get()), (3, 3));
+        assert!(info.rel_residual > 1e-6, "{info:?}");
         // Unrestarted, n steps are exact (to round-off) for an n × n system.
         let mut g = Gmres::new(n, n);
         let info = g.solve(apply, |_| {}, &b, &mut x, 1e-14, n);
@@ -433,6 +447,53 @@ mod tests {
         let cols = vec![vec![0], vec![0, 1]];
         let mut s = SpdSolver::new(2, &cols).unwrap();
         s.values.copy_from_slice(&[1.0, 2.0, 1.0]);
-        assert_eq!(s.factorize(), Err(SolveError::NotPositiveDefinite));
+        let e = s.factorize().unwrap_err();
+        assert_eq!(e, SolveError::NotPositiveDefinite);
+        // The message that reaches the model's error (and the FMU log).
+        assert_eq!(e.to_string(), "matrix is not positive definite");
+        assert_eq!(
+            SolveError::Symbolic("out of memory".into()).to_string(),
+            "sparse Cholesky analysis failed: out of memory"
+        );
+    }
+
+    /// A zero right-hand side is solved by x = 0 without an operator application (residual 0);
+    /// a non-finite one is refused the same way, with a NaN residual for the caller to see,
+    /// x left at zero and the operator never called.
+    #[test]
+    fn gmres_answers_a_zero_or_non_finite_right_hand_side_without_iterating() {
+        let n = 4;
+        let mut g = Gmres::new(n, 3);
+        let mut x = vec![1.0; n];
+        let mut calls = 0;
+        let info = g.solve(
+            |v, y| {
+                calls += 1;
+                y.copy_from_slice(v)
+            },
+            |_| {},
+            &[0.0; 4],
+            &mut x,
+            1e-10,
+            10,
+        );
+        assert_eq!((info.iterations, info.rel_residual), (0, 0.0));
+        assert_eq!(x, vec![0.0; n]);
+        let mut x = vec![1.0; n];
+        let info = g.solve(
+            |v, y| {
+                calls += 1;
+                y.copy_from_slice(v)
+            },
+            |_| {},
+            &[1.0, f64::NAN, 0.0, 2.0],
+            &mut x,
+            1e-10,
+            10,
+        );
+        assert_eq!(info.iterations, 0);
+        assert!(info.rel_residual.is_nan(), "{info:?}");
+        assert_eq!(x, vec![0.0; n]);
+        assert_eq!(calls, 0);
     }
 }

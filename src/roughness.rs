@@ -53,7 +53,9 @@ fn pressure_row(row: (f64, f64, f64, f64), h: f64) -> f64 {
     }
 }
 
-/// Interpolates a tabulated function of γ linearly in ln γ.
+/// Interpolates a tabulated function of γ linearly in ln γ; outside the table (γ < 1/9 or
+/// γ > 9, which the parameter check refuses, but which 1/γ of φ_z can reach by a rounding) the
+/// end row holds.
 fn interp_gamma<const N: usize, T: Copy>(
     table: &[T; N],
     gamma_of: fn(&T) -> f64,
@@ -315,6 +317,21 @@ mod tests {
         );
         let f = s.factors(-10.0 * sigma);
         assert!((s.flow_thickness(&f) / h_min - 1.0).abs() < 1e-12);
+    }
+
+    /// Beyond the table's ends the end rows hold: γ = 20 gives the γ = 9 row, γ = 0.01 the
+    /// γ = 1/9 row (φ_x and Φ_s at H = 0.7, 2 and 8).
+    #[test]
+    fn outside_the_table_the_end_rows_hold() {
+        for h in [0.7, 2.0, 8.0] {
+            assert_eq!(phi_x(h, 20.0), phi_x(h, GAMMA_MAX));
+            assert_eq!(phi_x(h, 0.01), phi_x(h, GAMMA_MIN));
+            assert_eq!(shear_factor(h, 20.0), shear_factor(h, GAMMA_MAX));
+            assert_eq!(shear_factor(h, 0.01), shear_factor(h, GAMMA_MIN));
+        }
+        // And the end rows are the tabulated ones: γ = 9, H = 2: 1 + 0.870·2^(−1.5).
+        let expect = 1.0 + 0.870 * 2f64.powf(-1.5);
+        assert!((phi_x(2.0, 20.0) - expect).abs() < 1e-12);
     }
 
     #[test]
