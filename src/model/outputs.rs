@@ -139,8 +139,6 @@ pub static OUTPUTS: &[OutputDef] = &[
     },
 ];
 
-/// Inputs over one communication interval: shaft speed ω(t) = speed + speed_rate·(t − t0)
-
 /// Outputs from the state and the last film solve (film thickness and contact pressure of
 /// `film`; the thermal model, when present, for the maximum temperature).
 pub(crate) fn outputs(
