@@ -14,7 +14,9 @@
 # with its reason in tests/mutants-accepted.md.
 #
 # Environment: MUTANTS_JOBS (parallel builds, default 1), MUTANTS_IN_PLACE=1 to mutate this
-# tree in place instead of a copy (CI does: its clone is throw-away, and it reuses target/).
+# tree in place instead of a copy (CI does: its clone is throw-away, and it reuses target/),
+# MUTANTS_ARGS: more cargo-mutants arguments, e.g. MUTANTS_ARGS="--re error_norm" to test
+# only the mutants whose name matches (after killing survivors).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 MUTANTS_VERSION=27.1.0
@@ -96,7 +98,7 @@ run_module() { # module, extra cargo-mutants args...
     local cargo_args=()
     for t in $sel; do cargo_args+=("--cargo-arg=$t"); done
     # shellcheck disable=SC2086
-    $NICE cargo mutants "${common[@]}" "${fa[@]}" "${cargo_args[@]}" --output "target/mutants/$m" --build-timeout 300 "$@" -- -- $filter
+    $NICE cargo mutants "${common[@]}" "${fa[@]}" "${cargo_args[@]}" --output "target/mutants/$m" --build-timeout 300 ${MUTANTS_ARGS:-} "$@" -- -- $filter
 }
 
 status=0
@@ -140,7 +142,7 @@ all)
     for m in $ORDER; do run_module "$m" || status=$?; done
     ;;
 "")
-    sed -n '2,17p' "$0" >&2
+    sed -n '2,20p' "$0" >&2
     exit 1
     ;;
 *)
