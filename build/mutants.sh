@@ -142,7 +142,7 @@ all)
     for m in $ORDER; do run_module "$m" || status=$?; done
     ;;
 "")
-    sed -n '2,20p' "$0" >&2
+    sed -n '2,19p' "$0" >&2
     exit 1
     ;;
 *)
