@@ -129,14 +129,14 @@ pub fn contact_factor(h: f64) -> f64 {
 
 /// Mean gap of Gaussian rough surfaces in units of σ:
 /// h̄_T/σ = ½H[1 + erf(H/√2)] + e^(−H²/2)/√(2π) = H Φ(H) + φ(H).
-/// For H < 0 the two terms nearly cancel; it is evaluated with erfc and, below H = −8, by
-/// the asymptotic series φ(H)/H² (1 − 3/H² + 15/H⁴ − 105/H⁶) (relative error < 1e-5 there).
+/// For H < 0 the two terms nearly cancel (H Φ(H) ≈ −φ(H)(1 − 1/H²)), but only by the factor
+/// H²: with Φ from erfc, which is accurate to a few ulps relative even in its far tail, the
+/// result keeps its accuracy to about 1e-10 relative down to H = −37 (against 50-digit
+/// arithmetic, in the tests), where φ(H) nears the smallest normal number; below H ≈ −38.6 it
+/// underflows to 0. (An asymptotic series φ(H)/H² (1 − 3/H² + …) for H < −8, used before, was
+/// less accurate everywhere there: 5e-5 relative at H = −8.)
 pub fn mean_gap(h: f64) -> f64 {
     let phi = (-0.5 * h * h).exp() / (2.0 * std::f64::consts::PI).sqrt();
-    if h < -8.0 {
-        let x = 1.0 / (h * h);
-        return phi * x * (1.0 - 3.0 * x + 15.0 * x * x - 105.0 * x * x * x);
-    }
     0.5 * h * libm::erfc(-h / std::f64::consts::SQRT_2) + phi
 }
 
@@ -236,10 +236,29 @@ mod tests {
         }
         // large H: mean gap → H
         assert!((mean_gap(6.0) - 6.0).abs() < 1e-8);
-        // deep interference: continuous across the switch to the series, positive, decreasing
-        let (a, b) = (mean_gap(-8.0 + 1e-9), mean_gap(-8.0 - 1e-9));
-        assert!(a > 0.0 && (a / b - 1.0).abs() < 1e-4, "{a} {b}");
+        // deep interference: positive, decreasing
         assert!(mean_gap(-20.0) > 0.0 && mean_gap(-20.0) < mean_gap(-10.0));
+    }
+
+    /// The mean gap where its two terms nearly cancel, against H Φ(H) + φ(H) evaluated in
+    /// 50-digit arithmetic (mpmath, `mp.dps = 50`). 1e-9 relative: the cancellation costs a
+    /// factor H² (≤ 1400 here) of erfc's few-ulp accuracy (measured with Python's erfc: ≤ 1.4e-10).
+    #[test]
+    fn mean_gap_in_deep_interference_against_extended_precision() {
+        let reference = [
+            (-2.0, 8.490_702_616_829_637e-3),
+            (-8.0, 7.550_262_411_946_499e-17),
+            (-9.0, 1.224_779_180_843_489_7e-20),
+            (-12.0, 1.460_520_116_984_554_8e-34),
+            (-15.0, 2.426_025_087_528_983_2e-52),
+            (-20.0, 1.370_012_494_729_579_8e-90),
+            (-30.0, 1.631_956_734_091_401e-199),
+            (-37.0, 1.545_199_190_512_202_4e-301),
+        ];
+        for (h, r) in reference {
+            let e = (mean_gap(h) - r) / r;
+            assert!(e.abs() < 1e-9, "H = {h}: {} vs {r} ({e:e})", mean_gap(h));
+        }
     }
 
     /// φ_s = (σ_J² − σ_B²)/σ² Φ_s(H) (Patir & Cheng 1979, journal = moving surface): zero for
