@@ -288,11 +288,14 @@ impl Gmres {
                     col[i] = t;
                 }
                 let r = col[j].hypot(col[j + 1]);
-                let (c, s) = if r > 0.0 {
-                    (col[j] / r, col[j + 1] / r)
-                } else {
-                    (1.0, 0.0)
-                };
+                if r == 0.0 {
+                    // The projected system is singular (A M⁻¹ v_j adds nothing: a singular
+                    // operator). Stop with the first j columns, whose least-squares solution
+                    // and residual |g_j| stand; an identity rotation here would report the
+                    // residual 0 and divide by this zero pivot.
+                    break;
+                }
+                let (c, s) = (col[j] / r, col[j + 1] / r);
                 self.cs[j] = c;
                 self.sn[j] = s;
                 col[j] = r;
@@ -455,6 +458,25 @@ mod tests {
             SolveError::Symbolic("out of memory".into()).to_string(),
             "sparse Cholesky analysis failed: out of memory"
         );
+    }
+
+    /// A singular operator (A = 0) is no convergence: x stays finite (zero), the residual is
+    /// reported as 1 (nothing of b is matched) after `max_iterations` applications.
+    #[test]
+    fn gmres_reports_a_singular_operator_as_not_converged() {
+        let mut g = Gmres::new(3, 2);
+        let mut x = vec![0.0; 3];
+        let info = g.solve(
+            |_, y| y.fill(0.0),
+            |_| {},
+            &[1.0, 2.0, 2.0],
+            &mut x,
+            1e-10,
+            7,
+        );
+        assert!(x.iter().all(|v| *v == 0.0), "{x:?}");
+        assert_eq!(info.rel_residual, 1.0, "{info:?}");
+        assert!(info.iterations >= 7, "{info:?}");
     }
 
     /// A zero right-hand side is solved by x = 0 without an operator application (residual 0);
