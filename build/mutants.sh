@@ -15,8 +15,9 @@
 #
 # Environment: MUTANTS_JOBS (parallel builds, default 1), MUTANTS_IN_PLACE=1 to mutate this
 # tree in place instead of a copy (CI does: its clone is throw-away, and it reuses target/),
-# MUTANTS_ARGS: more cargo-mutants arguments, e.g. MUTANTS_ARGS="--re error_norm" to test
-# only the mutants whose name matches (after killing survivors).
+# MUTANTS_RE: test only the mutants whose name matches this regular expression (e.g. to
+# re-test the survivors after killing them), MUTANTS_ARGS: more cargo-mutants arguments
+# (split at spaces).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 MUTANTS_VERSION=27.1.0
@@ -97,6 +98,7 @@ run_module() { # module, extra cargo-mutants args...
     [ "$sel" != "${TESTS[$m]}" ] && filter=${TESTS[$m]#* -- }
     local cargo_args=()
     for t in $sel; do cargo_args+=("--cargo-arg=$t"); done
+    [ -n "${MUTANTS_RE:-}" ] && cargo_args+=(--re "$MUTANTS_RE")
     # shellcheck disable=SC2086
     $NICE cargo mutants "${common[@]}" "${fa[@]}" "${cargo_args[@]}" --output "target/mutants/$m" --build-timeout 300 ${MUTANTS_ARGS:-} "$@" -- -- $filter
 }
@@ -142,7 +144,7 @@ all)
     for m in $ORDER; do run_module "$m" || status=$?; done
     ;;
 "")
-    sed -n '2,19p' "$0" >&2
+    sed -n '2,20p' "$0" >&2
     exit 1
     ;;
 *)
