@@ -432,6 +432,12 @@ mod tests {
         let info = g.solve(counted, |_| {}, &b, &mut x, 1e-12, 1000);
         assert_eq!(info.iterations, calls.get());
         assert!(info.iterations > 5, "{info:?}");
+        // A loose tolerance ends the cycle as soon as it is met, before the restart length.
+        let loose = g.solve(counted, |_| {}, &b, &mut x, 0.3, 1000);
+        assert!(
+            loose.rel_residual <= 0.3 && loose.iterations < 5,
+            "{loose:?}"
+        );
         calls.set(0);
         let info = g.solve(counted, |_| {}, &b, &mut x, 1e-12, 3);
         assert_eq!((info.iterations, calls.get()), (3, 3));
@@ -466,17 +472,19 @@ mod tests {
     fn gmres_reports_a_singular_operator_as_not_converged() {
         let mut g = Gmres::new(3, 2);
         let mut x = vec![0.0; 3];
+        // Each cycle: one application that adds nothing, then the restart's residual; the cap
+        // of 6 falls on a restart, which must end the solve there.
         let info = g.solve(
             |_, y| y.fill(0.0),
             |_| {},
             &[1.0, 2.0, 2.0],
             &mut x,
             1e-10,
-            7,
+            6,
         );
         assert!(x.iter().all(|v| *v == 0.0), "{x:?}");
         assert_eq!(info.rel_residual, 1.0, "{info:?}");
-        assert!(info.iterations >= 7, "{info:?}");
+        assert_eq!(info.iterations, 6, "{info:?}");
     }
 
     /// A zero right-hand side is solved by x = 0 without an operator application (residual 0);
