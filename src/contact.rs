@@ -57,11 +57,14 @@ fn f52_table() -> &'static F52Table {
         let ln_f: Vec<f64> = (0..n)
             .map(|j| f_n_exact(2.5, TABLE_H_MIN + j as f64 * TABLE_DH).ln())
             .collect();
-        // Fritsch–Carlson monotone slopes of ln F (ln F is decreasing in H).
+        // Fritsch–Carlson monotone slopes of ln F (ln F is decreasing in H); at the ends the
+        // shape-preserving three-point formula of PCHIP (Moler, Numerical Computing with
+        // MATLAB, §3.4), second order like the interior ones, where the end secant alone is
+        // first order (6.5e-6 relative error in the last interval instead of < 1e-7).
         let d: Vec<f64> = ln_f.windows(2).map(|w| (w[1] - w[0]) / TABLE_DH).collect();
         let mut slope = vec![0.0; n];
-        slope[0] = d[0];
-        slope[n - 1] = d[n - 2];
+        slope[0] = pchip_end_slope(d[0], d[1]);
+        slope[n - 1] = pchip_end_slope(d[n - 2], d[n - 3]);
         for j in 1..n - 1 {
             slope[j] = if d[j - 1] * d[j] <= 0.0 {
                 0.0
@@ -71,6 +74,20 @@ fn f52_table() -> &'static F52Table {
         }
         F52Table { ln_f, slope }
     })
+}
+
+/// Slope at an end node of a monotone cubic on equal spacing, from the secant `d0` of the end
+/// interval and `d1` of the one next to it: (3d₀ − d₁)/2, set to 0 if its sign differs from
+/// d₀'s, and limited to 3d₀ where the data change direction (Fritsch–Carlson's bound).
+fn pchip_end_slope(d0: f64, d1: f64) -> f64 {
+    let m = 0.5 * (3.0 * d0 - d1);
+    if m * d0 <= 0.0 {
+        0.0
+    } else if d0 * d1 < 0.0 && m.abs() > 3.0 * d0.abs() {
+        3.0 * d0
+    } else {
+        m
+    }
 }
 
 /// F_5/2(H), tabulated exact integral with monotone cubic interpolation of ln F_5/2.
@@ -247,13 +264,28 @@ mod tests {
         assert_eq!(NoContact.pressure(-sigma), 0.0);
     }
 
+    /// Between the nodes, over the whole table [−6, 7) (the end intervals included), the
+    /// interpolated F_5/2 equals the quadrature to 1e-7 relative. With the end slopes taken as
+    /// the end secants (first order), the last interval was off by 6.5e-6 (H = 6.9956).
     #[test]
     fn table_matches_quadrature_between_nodes() {
-        for j in 0..200 {
-            let h = -5.5 + j as f64 * 0.0613;
+        let points = (0..=212)
+            .map(|j| -6.0 + j as f64 * 0.0613)
+            .chain([-5.9951, -5.999, 6.993, 6.9956, 6.9999]);
+        for h in points {
             let e = f_n_exact(2.5, h);
             assert!((f52(h) / e - 1.0).abs() < 1e-7, "H={h}: {} vs {e}", f52(h));
         }
+    }
+
+    /// The end slope's three cases: the three-point value, zero when that value has the wrong
+    /// sign, the 3d₀ limit when the data turn.
+    #[test]
+    fn pchip_end_slope_keeps_the_shape() {
+        assert_eq!(pchip_end_slope(-1.0, -2.0), -0.5);
+        assert_eq!(pchip_end_slope(-1.0, -5.0), 0.0);
+        assert_eq!(pchip_end_slope(-1.0, 8.0), -3.0);
+        assert_eq!(pchip_end_slope(-1.0, 2.0), -2.5);
     }
 
     #[test]
