@@ -432,6 +432,14 @@ mod tests {
         let info = g.solve(counted, |_| {}, &b, &mut x, 1e-12, 1000);
         assert_eq!(info.iterations, calls.get());
         assert!(info.iterations > 5, "{info:?}");
+        // The tolerance is relative: b scaled by 1e6 takes the same iterations, x scaled.
+        let mut x1 = vec![0.0; n];
+        let i1 = g.solve(apply, |_| {}, &b, &mut x1, 1e-8, 1000);
+        let b6: Vec<f64> = b.iter().map(|v| v * 1e6).collect();
+        let mut x6 = vec![0.0; n];
+        let i6 = g.solve(apply, |_| {}, &b6, &mut x6, 1e-8, 1000);
+        assert_eq!(i1.iterations, i6.iterations, "{i1:?} {i6:?}");
+        assert!((x6[3] / x1[3] - 1e6).abs() < 1e-3, "{} {}", x6[3], x1[3]);
         // A loose tolerance ends the cycle as soon as it is met, before the restart length.
         let loose = g.solve(counted, |_| {}, &b, &mut x, 0.3, 1000);
         assert!(
