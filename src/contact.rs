@@ -65,12 +65,11 @@ fn f52_table() -> &'static F52Table {
         let mut slope = vec![0.0; n];
         slope[0] = pchip_end_slope(d[0], d[1]);
         slope[n - 1] = pchip_end_slope(d[n - 2], d[n - 3]);
+        // Interior: the harmonic mean of the adjacent secants. F_5/2 is positive and strictly
+        // decreasing, so every secant of ln F is negative and Fritsch–Carlson's case of secants
+        // of opposite signs (slope 0) cannot occur.
         for j in 1..n - 1 {
-            slope[j] = if d[j - 1] * d[j] <= 0.0 {
-                0.0
-            } else {
-                2.0 / (1.0 / d[j - 1] + 1.0 / d[j])
-            };
+            slope[j] = 2.0 / (1.0 / d[j - 1] + 1.0 / d[j]);
         }
         F52Table { ln_f, slope }
     })
@@ -242,6 +241,10 @@ mod tests {
         // Beyond the table: quadrature below, zero above.
         assert!((f52(-7.0) / f_n_exact(2.5, -7.0) - 1.0).abs() < 1e-15);
         assert_eq!(f52(7.5), 0.0);
+        // The largest H below the table's end: (H + 6)/0.01 rounds to the last node's index,
+        // which the interval search must clamp to the last interval.
+        let h = f64::from_bits(7f64.to_bits() - 1);
+        assert!((f52(h) / f_n_exact(2.5, h) - 1.0).abs() < 1e-7, "{}", f52(h));
         assert!(f52(f64::NAN).is_nan());
     }
 
