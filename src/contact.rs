@@ -244,7 +244,11 @@ mod tests {
         // The largest H below the table's end: (H + 6)/0.01 rounds to the last node's index,
         // which the interval search must clamp to the last interval.
         let h = f64::from_bits(7f64.to_bits() - 1);
-        assert!((f52(h) / f_n_exact(2.5, h) - 1.0).abs() < 1e-7, "{}", f52(h));
+        assert!(
+            (f52(h) / f_n_exact(2.5, h) - 1.0).abs() < 1e-7,
+            "{}",
+            f52(h)
+        );
         assert!(f52(f64::NAN).is_nan());
     }
 

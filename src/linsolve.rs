@@ -440,6 +440,11 @@ mod tests {
         let i6 = g.solve(apply, |_| {}, &b6, &mut x6, 1e-8, 1000);
         assert_eq!(i1.iterations, i6.iterations, "{i1:?} {i6:?}");
         assert!((x6[3] / x1[3] - 1e6).abs() < 1e-3, "{} {}", x6[3], x1[3]);
+        // … and by 1e-6 (a cycle that ends unconverged must restart, whatever ‖b‖).
+        let bm: Vec<f64> = b.iter().map(|v| v * 1e-6).collect();
+        let im = g.solve(apply, |_| {}, &bm, &mut x6, 1e-8, 1000);
+        assert_eq!(i1.iterations, im.iterations, "{i1:?} {im:?}");
+        assert!(im.rel_residual <= 1e-8 && i1.iterations > 5, "{im:?}");
         // A loose tolerance ends the cycle as soon as it is met, before the restart length.
         let loose = g.solve(counted, |_| {}, &b, &mut x, 0.3, 1000);
         assert!(
