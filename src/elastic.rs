@@ -165,7 +165,7 @@ impl std::fmt::Debug for ElasticShell {
             .field("n_theta", &self.n_theta)
             .field("n_z", &self.n_z)
             .field("n_r", &self.n_r)
-            .finish()
+            .finish_non_exhaustive()
     }
 }
 
@@ -1101,6 +1101,46 @@ mod tests {
         for i in 0..n {
             assert!((rhs[i] - x[i]).norm() < 1e-13 * 10.0);
         }
+    }
+
+    /// A mode matrix that is not positive definite (off-diagonal 3 against diagonal 2: the
+    /// second pivot is 2 − 9/2 < 0) or holds a NaN is refused with the row named, not factored.
+    #[test]
+    fn band_cholesky_refuses_an_indefinite_or_non_finite_matrix() {
+        let mut b = BandHermitian::new(3, 1);
+        for i in 0..3 {
+            b.add(i, i, C64::new(2.0, 0.0));
+            if i > 0 {
+                b.add(i, i - 1, C64::new(3.0, 0.0));
+            }
+        }
+        let e = b.factor().unwrap_err();
+        assert!(e.contains("not positive definite at row 1"), "{e}");
+        let mut b = BandHermitian::new(2, 1);
+        b.add(0, 0, C64::new(f64::NAN, 0.0));
+        b.add(1, 1, C64::new(1.0, 0.0));
+        let e = b.factor().unwrap_err();
+        assert!(e.contains("at row 0"), "{e}");
+        let mut b = BandHermitian::new(1, 0);
+        b.add(0, 0, C64::new(f64::INFINITY, 0.0));
+        assert!(b.factor().is_err());
+    }
+
+    /// The debug form names the grid of the shell (it holds large kernels that are not shown).
+    #[test]
+    fn debug_form_names_the_grid() {
+        let p = Params {
+            n_theta: 8,
+            n_z: 2,
+            n_r_shell: 1,
+            ..Params::default()
+        };
+        let g = Grid::new(8, 2, p.bearing_radius, p.bearing_width);
+        let sh = ElasticShell::with_ends(&p, &g, EndCondition::Free).unwrap();
+        assert_eq!(
+            format!("{sh:?}"),
+            "ElasticShell { n_theta: 8, n_z: 2, n_r: 1, .. }"
+        );
     }
 
     #[test]
