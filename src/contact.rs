@@ -295,6 +295,33 @@ mod tests {
         assert_eq!(pchip_end_slope(-1.0, 2.0), -2.5);
     }
 
+    /// Every interval of a five-point table with uneven spacing, its nodes exactly (the last
+    /// one included), a point a quarter into each interval (p = p_j^(3/4) p_j+1^(1/4), linear in
+    /// ln p), below the first point (the first interval extended, capped) and beyond the last (0).
+    #[test]
+    fn tabulated_law_on_every_interval_and_node() {
+        let pts = [(-1.0, 4e8), (0.0, 1e8), (0.5, 1e7), (2.0, 1e6), (2.25, 1e4)];
+        let sigma = 2e-6;
+        let t = TabulatedContact::new(sigma, 1e9, &pts).unwrap();
+        for (h, p) in pts {
+            assert!((t.pressure(h * sigma) / p - 1.0).abs() < 1e-12, "node {h}");
+        }
+        for w in pts.windows(2) {
+            let h = w[0].0 + 0.25 * (w[1].0 - w[0].0);
+            let expect = w[0].1.powf(0.75) * w[1].1.powf(0.25);
+            let got = t.pressure(h * sigma);
+            assert!(
+                (got / expect - 1.0).abs() < 1e-12,
+                "H {h}: {got} vs {expect}"
+            );
+        }
+        // Below: the first interval extended (ln p linear: 4e8·4^(1/2) = 8e8 at H = −1.5), then
+        // the cap (1e9) further down.
+        assert!((t.pressure(-1.5 * sigma) / 8e8 - 1.0).abs() < 1e-12);
+        assert_eq!(t.pressure(-3.0 * sigma), 1e9);
+        assert_eq!(t.pressure(2.2500001 * sigma), 0.0);
+    }
+
     #[test]
     fn tabulated_law_interpolates_and_caps() {
         let t = TabulatedContact::new(1e-6, 5e8, &[(0.0, 1e9), (1.0, 1e7), (2.0, 1e5)]).unwrap();
