@@ -60,7 +60,7 @@ fn f52_table() -> &'static F52Table {
         // Fritsch–Carlson monotone slopes of ln F (ln F is decreasing in H); at the ends the
         // shape-preserving three-point formula of PCHIP (Moler, Numerical Computing with
         // MATLAB, §3.4), second order like the interior ones, where the end secant alone is
-        // first order (6.5e-6 relative error in the last interval instead of < 1e-7).
+        // first order (6.5e-6 relative error in the last interval instead of < 1e-8).
         let d: Vec<f64> = ln_f.windows(2).map(|w| (w[1] - w[0]) / TABLE_DH).collect();
         let mut slope = vec![0.0; n];
         slope[0] = pchip_end_slope(d[0], d[1]);
@@ -272,8 +272,11 @@ mod tests {
     }
 
     /// Between the nodes, over the whole table [−6, 7) (the end intervals included), the
-    /// interpolated F_5/2 equals the quadrature to 1e-7 relative. With the end slopes taken as
-    /// the end secants (first order), the last interval was off by 6.5e-6 (H = 6.9956).
+    /// interpolated F_5/2 equals the quadrature to 1e-8 relative: a scan at 1e-3 steps measured
+    /// at most 3.4e-9 (H ≈ 3.15; the harmonic-mean slopes are second order, so the cubic's
+    /// error is third order in the 0.01 spacing). With the end slopes taken as the end secants
+    /// (first order), the last interval was off by 6.5e-6 (H = 6.9956); a quadratic instead of
+    /// the cubic Hermite basis is off by 6e-8.
     #[test]
     fn table_matches_quadrature_between_nodes() {
         let points = (0..=212)
@@ -281,7 +284,7 @@ mod tests {
             .chain([-5.9951, -5.999, 6.993, 6.9956, 6.9999]);
         for h in points {
             let e = f_n_exact(2.5, h);
-            assert!((f52(h) / e - 1.0).abs() < 1e-7, "H={h}: {} vs {e}", f52(h));
+            assert!((f52(h) / e - 1.0).abs() < 1e-8, "H={h}: {} vs {e}", f52(h));
         }
     }
 
