@@ -819,4 +819,25 @@ mod tests {
             }
         }
     }
+
+    /// The bounds as the refusal messages print them: plain in [1e-4, 1e7) and for 0, in
+    /// exponent form outside; the ranges with their brackets and unit, booleans by their two
+    /// values.
+    #[test]
+    fn ranges_read_as_the_messages_print_them() {
+        assert_eq!(bound(0.0), "0");
+        assert_eq!(bound(2.5), "2.5");
+        assert_eq!(bound(-300.0), "-300");
+        assert_eq!(bound(1e-4), "0.0001");
+        assert_eq!(bound(5e-5), "5e-5");
+        assert_eq!(bound(1e7), "1e7");
+        assert_eq!(bound(-2e9), "-2e9");
+        let d = |n| find(n).unwrap().range_text();
+        assert_eq!(
+            d("model.thermal"),
+            "1 (true, fmi2True) or 0 (false, fmi2False)"
+        );
+        assert_eq!(d("solver.rtol"), "[1e-12, 1]");
+        assert_eq!(d("bearing.clearance"), "[1e-6, 0.1] m");
+    }
 }
