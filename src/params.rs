@@ -240,9 +240,9 @@ pub struct ParamDef {
     /// Display unit for modelDescription.xml, if any (e.g. "degC", "um", "MPa").
     pub display_unit: Option<&'static str>,
     pub kind: Kind,
-    /// Smallest admissible value (inclusive unless `min_exclusive`).
+    /// Smallest admissible value (inclusive: FMI's `min` is, so an exclusive bound could not
+    /// be declared in modelDescription.xml).
     pub min: f64,
-    pub min_exclusive: bool,
     /// Largest admissible value (inclusive).
     pub max: f64,
     pub get: fn(&Params) -> f64,
@@ -250,7 +250,7 @@ pub struct ParamDef {
 }
 
 macro_rules! real {
-    ($name:expr, $field:ident, $unit:expr, $disp:expr, $min:expr, $excl:expr, $max:expr, $desc:expr) => {
+    ($name:expr, $field:ident, $unit:expr, $disp:expr, $min:expr, $max:expr, $desc:expr) => {
         ParamDef {
             name: $name,
             description: $desc,
@@ -258,7 +258,6 @@ macro_rules! real {
             display_unit: $disp,
             kind: Kind::Real,
             min: $min,
-            min_exclusive: $excl,
             max: $max,
             get: |p| p.$field,
             set: |p, v| p.$field = v,
@@ -274,7 +273,6 @@ macro_rules! int {
             display_unit: None,
             kind: Kind::Integer,
             min: $min as f64,
-            min_exclusive: false,
             max: $max as f64,
             get: |p| p.$field as f64,
             set: |p, v| p.$field = v as usize,
@@ -290,7 +288,6 @@ macro_rules! boolean {
             display_unit: None,
             kind: Kind::Boolean,
             min: 0.0,
-            min_exclusive: false,
             max: 1.0,
             get: |p| if p.$field { 1.0 } else { 0.0 },
             set: |p, v| p.$field = v != 0.0,
@@ -300,60 +297,60 @@ macro_rules! boolean {
 
 /// The parameter table: every tunable of the model (docs/model.md §12 and §13).
 pub static PARAMS: &[ParamDef] = &[
-    real!("bearing.radius", bearing_radius, "m", Some("mm"), 1e-4, false, 10.0, "Bore radius R_B"),
-    real!("bearing.width", bearing_width, "m", Some("mm"), 1e-4, false, 10.0, "Bearing width L"),
-    real!("bearing.clearance", clearance, "m", Some("um"), 1e-6, false, 0.1, "Radial clearance C (cold)"),
-    real!("bearing.shell_thickness", shell_thickness, "m", Some("mm"), 1e-4, false, 1.0, "Shell thickness (outer surface held by the housing)"),
-    real!("bearing.E", bearing_e, "Pa", Some("GPa"), 1e8, false, 1e13, "Young's modulus of the shell"),
-    real!("bearing.nu", bearing_nu, "", None, 0.0, false, 0.499, "Poisson's ratio of the shell"),
-    real!("bearing.density", bearing_density, "kg/m3", None, 100.0, false, 1e5, "Density of the shell"),
-    real!("bearing.cp", bearing_cp, "J/(kg.K)", None, 10.0, false, 1e5, "Specific heat of the shell"),
-    real!("bearing.k", bearing_k, "W/(m.K)", None, 1e-2, false, 1e4, "Thermal conductivity of the shell"),
-    real!("bearing.alpha", bearing_alpha, "1/K", None, 0.0, false, 1e-3, "Thermal expansion coefficient of the shell"),
-    real!("bearing.hardness", bearing_hardness, "Pa", Some("MPa"), 1e6, false, 1e12, "Hardness of the shell: cap of the asperity contact pressure"),
-    real!("bearing.roughness", bearing_roughness, "m", Some("um"), 0.0, false, 1e-4, "RMS roughness of the bore sigma_B (assumed split of the combined 0.55 um)"),
-    real!("journal.E", journal_e, "Pa", Some("GPa"), 1e8, false, 1e13, "Young's modulus of the journal"),
-    real!("journal.nu", journal_nu, "", None, 0.0, false, 0.499, "Poisson's ratio of the journal"),
-    real!("journal.density", journal_density, "kg/m3", None, 100.0, false, 1e5, "Density of the journal"),
-    real!("journal.cp", journal_cp, "J/(kg.K)", None, 10.0, false, 1e5, "Specific heat of the journal"),
-    real!("journal.k", journal_k, "W/(m.K)", None, 1e-2, false, 1e4, "Thermal conductivity of the journal"),
-    real!("journal.alpha", journal_alpha, "1/K", None, 0.0, false, 1e-3, "Thermal expansion coefficient of the journal"),
-    real!("journal.length", journal_length, "m", Some("mm"), 1e-4, false, 10.0, "Axial length of the journal in the thermal model (assumed equal to the bearing width)"),
-    real!("journal.mass", journal_mass, "kg", None, 1e-3, false, 1e7, "Journal (equivalent) mass; default W0/g for the 1 kN case"),
-    real!("journal.roughness", journal_roughness, "m", Some("um"), 0.0, false, 1e-4, "RMS roughness of the journal sigma_J (assumed split of the combined 0.55 um)"),
-    real!("oil.viscosity", oil_viscosity, "Pa.s", None, 1e-4, false, 1e3, "Oil dynamic viscosity eta_0 at oil.reference_temperature"),
-    real!("oil.beta", oil_beta, "1/K", None, -1.0, false, 0.0, "Viscosity-temperature coefficient beta of eta = eta_0 exp(beta (T - T_0))"),
-    real!("oil.reference_temperature", oil_reference_temperature, "K", Some("degC"), 100.0, false, 1000.0, "Reference temperature T_0 of eta_0"),
-    real!("oil.k", oil_k, "W/(m.K)", None, 1e-3, false, 100.0, "Thermal conductivity of the oil"),
-    real!("oil.cp", oil_cp, "J/(kg.K)", None, 10.0, false, 1e5, "Specific heat of the oil"),
-    real!("oil.density", oil_density, "kg/m3", None, 100.0, false, 1e5, "Oil density (assumed, paper Table 3)"),
-    real!("oil.supply_temperature", oil_supply_temperature, "K", Some("degC"), 100.0, false, 1000.0, "Oil supply temperature T_s"),
-    real!("oil.supply_pressure", oil_supply_pressure, "Pa", Some("MPa"), 0.0, false, 1e9, "Supply pressure (gauge) over the oil-hole patch (assumed 0)"),
-    real!("oil.hole_angle", oil_hole_angle, "rad", Some("deg"), -10.0, false, 10.0, "Angular position of the oil hole, counter-clockwise from +x (assumed top)"),
-    real!("oil.hole_diameter", oil_hole_diameter, "m", Some("mm"), 0.0, false, 1.0, "Oil hole diameter (assumed 2 mm)"),
-    real!("roughness.gamma", roughness_gamma, "", None, crate::roughness::GAMMA_MIN - 1e-12, false, crate::roughness::GAMMA_MAX, "Peklenik number gamma of both surfaces (1: isotropic; 1/9..9, the range of the Patir-Cheng tables)"),
-    real!("contact.mu", contact_mu, "", None, 0.0, false, 10.0, "Asperity friction coefficient mu_c"),
-    real!("contact.eta_beta_sigma", contact_eta_beta_sigma, "", None, 1e-3, false, 10.0, "Greenwood-Tripp roughness parameter eta_a*beta_a*sigma"),
-    real!("contact.sigma_over_beta", contact_sigma_over_beta, "", None, 1e-5, false, 1.0, "Greenwood-Tripp asperity slope parameter sigma/beta_a"),
-    real!("ambient.temperature", ambient_temperature, "K", Some("degC"), 100.0, false, 1000.0, "Ambient temperature T_inf (also the initial temperature)"),
-    real!("ambient.heat_transfer_coefficient", heat_transfer_coefficient, "W/(m2.K)", None, 0.0, false, 1e6, "Convective heat transfer coefficient of the outer faces"),
-    real!("load_angle", load_angle, "rad", Some("deg"), -10.0, false, 10.0, "Direction of the external load, counter-clockwise from +x (-pi/2: down)"),
+    real!("bearing.radius", bearing_radius, "m", Some("mm"), 1e-4, 10.0, "Bore radius R_B"),
+    real!("bearing.width", bearing_width, "m", Some("mm"), 1e-4, 10.0, "Bearing width L"),
+    real!("bearing.clearance", clearance, "m", Some("um"), 1e-6, 0.1, "Radial clearance C (cold)"),
+    real!("bearing.shell_thickness", shell_thickness, "m", Some("mm"), 1e-4, 1.0, "Shell thickness (outer surface held by the housing)"),
+    real!("bearing.E", bearing_e, "Pa", Some("GPa"), 1e8, 1e13, "Young's modulus of the shell"),
+    real!("bearing.nu", bearing_nu, "", None, 0.0, 0.499, "Poisson's ratio of the shell"),
+    real!("bearing.density", bearing_density, "kg/m3", None, 100.0, 1e5, "Density of the shell"),
+    real!("bearing.cp", bearing_cp, "J/(kg.K)", None, 10.0, 1e5, "Specific heat of the shell"),
+    real!("bearing.k", bearing_k, "W/(m.K)", None, 1e-2, 1e4, "Thermal conductivity of the shell"),
+    real!("bearing.alpha", bearing_alpha, "1/K", None, 0.0, 1e-3, "Thermal expansion coefficient of the shell"),
+    real!("bearing.hardness", bearing_hardness, "Pa", Some("MPa"), 1e6, 1e12, "Hardness of the shell: cap of the asperity contact pressure"),
+    real!("bearing.roughness", bearing_roughness, "m", Some("um"), 0.0, 1e-4, "RMS roughness of the bore sigma_B (assumed split of the combined 0.55 um)"),
+    real!("journal.E", journal_e, "Pa", Some("GPa"), 1e8, 1e13, "Young's modulus of the journal"),
+    real!("journal.nu", journal_nu, "", None, 0.0, 0.499, "Poisson's ratio of the journal"),
+    real!("journal.density", journal_density, "kg/m3", None, 100.0, 1e5, "Density of the journal"),
+    real!("journal.cp", journal_cp, "J/(kg.K)", None, 10.0, 1e5, "Specific heat of the journal"),
+    real!("journal.k", journal_k, "W/(m.K)", None, 1e-2, 1e4, "Thermal conductivity of the journal"),
+    real!("journal.alpha", journal_alpha, "1/K", None, 0.0, 1e-3, "Thermal expansion coefficient of the journal"),
+    real!("journal.length", journal_length, "m", Some("mm"), 1e-4, 10.0, "Axial length of the journal in the thermal model (assumed equal to the bearing width)"),
+    real!("journal.mass", journal_mass, "kg", None, 1e-3, 1e7, "Journal (equivalent) mass; default W0/g for the 1 kN case"),
+    real!("journal.roughness", journal_roughness, "m", Some("um"), 0.0, 1e-4, "RMS roughness of the journal sigma_J (assumed split of the combined 0.55 um)"),
+    real!("oil.viscosity", oil_viscosity, "Pa.s", None, 1e-4, 1e3, "Oil dynamic viscosity eta_0 at oil.reference_temperature"),
+    real!("oil.beta", oil_beta, "1/K", None, -1.0, 0.0, "Viscosity-temperature coefficient beta of eta = eta_0 exp(beta (T - T_0))"),
+    real!("oil.reference_temperature", oil_reference_temperature, "K", Some("degC"), 100.0, 1000.0, "Reference temperature T_0 of eta_0"),
+    real!("oil.k", oil_k, "W/(m.K)", None, 1e-3, 100.0, "Thermal conductivity of the oil"),
+    real!("oil.cp", oil_cp, "J/(kg.K)", None, 10.0, 1e5, "Specific heat of the oil"),
+    real!("oil.density", oil_density, "kg/m3", None, 100.0, 1e5, "Oil density (assumed, paper Table 3)"),
+    real!("oil.supply_temperature", oil_supply_temperature, "K", Some("degC"), 100.0, 1000.0, "Oil supply temperature T_s"),
+    real!("oil.supply_pressure", oil_supply_pressure, "Pa", Some("MPa"), 0.0, 1e9, "Supply pressure (gauge) over the oil-hole patch (assumed 0)"),
+    real!("oil.hole_angle", oil_hole_angle, "rad", Some("deg"), -10.0, 10.0, "Angular position of the oil hole, counter-clockwise from +x (assumed top)"),
+    real!("oil.hole_diameter", oil_hole_diameter, "m", Some("mm"), 0.0, 1.0, "Oil hole diameter (assumed 2 mm)"),
+    real!("roughness.gamma", roughness_gamma, "", None, crate::roughness::GAMMA_MIN - 1e-12, crate::roughness::GAMMA_MAX, "Peklenik number gamma of both surfaces (1: isotropic; 1/9..9, the range of the Patir-Cheng tables)"),
+    real!("contact.mu", contact_mu, "", None, 0.0, 10.0, "Asperity friction coefficient mu_c"),
+    real!("contact.eta_beta_sigma", contact_eta_beta_sigma, "", None, 1e-3, 10.0, "Greenwood-Tripp roughness parameter eta_a*beta_a*sigma"),
+    real!("contact.sigma_over_beta", contact_sigma_over_beta, "", None, 1e-5, 1.0, "Greenwood-Tripp asperity slope parameter sigma/beta_a"),
+    real!("ambient.temperature", ambient_temperature, "K", Some("degC"), 100.0, 1000.0, "Ambient temperature T_inf (also the initial temperature)"),
+    real!("ambient.heat_transfer_coefficient", heat_transfer_coefficient, "W/(m2.K)", None, 0.0, 1e6, "Convective heat transfer coefficient of the outer faces"),
+    real!("load_angle", load_angle, "rad", Some("deg"), -10.0, 10.0, "Direction of the external load, counter-clockwise from +x (-pi/2: down)"),
     int!("grid.n_theta", n_theta, 8, 2048, "Cells around the circumference"),
     int!("grid.n_z", n_z, 2, 512, "Cells across the width"),
     int!("grid.n_r_shell", n_r_shell, 1, 64, "Layers across the shell (thermal and elastic models)"),
     int!("grid.n_film", n_film, 1, 64, "Layers across the oil film (thermal model)"),
     int!("grid.n_r_journal", n_r_journal, 1, 64, "Radial layers in the journal (thermal model)"),
-    real!("solver.internal_step", internal_step, "s", None, 1e-7, false, 1.0, "Internal (mechanical) time step: fixed for solver.integrator 0 and 1, the first step for 2"),
-    real!("solver.thermal_step", thermal_step, "s", None, 1e-6, false, 1.0, "Thermal time step: fixed when solver.thermal_adaptive is false, else the first step (the temperature field is also advanced at the end of every communication step)"),
-    real!("solver.min_internal_step", min_internal_step, "s", None, 1e-12, false, 1.0, "Smallest internal or thermal step tried before a communication step is discarded"),
-    real!("solver.max_internal_step", max_internal_step, "s", None, 1e-9, false, 1e12, "Largest internal and thermal step of the error-controlled integrators (steps grow at most 4x per accepted step)"),
-    real!("solver.rtol", rtol, "", None, 1e-12, false, 1.0, "Relative tolerance of the journal's error-controlled integrator (solver.integrator = 2)"),
-    real!("solver.atol", atol, "m", Some("um"), 1e-15, false, 1e-3, "Absolute tolerance on the journal position (solver.integrator = 2)"),
-    real!("solver.atol_velocity", atol_velocity, "m/s", None, 1e-15, false, 1.0, "Absolute tolerance on the journal velocity (solver.integrator = 2)"),
+    real!("solver.internal_step", internal_step, "s", None, 1e-7, 1.0, "Internal (mechanical) time step: fixed for solver.integrator 0 and 1, the first step for 2"),
+    real!("solver.thermal_step", thermal_step, "s", None, 1e-6, 1.0, "Thermal time step: fixed when solver.thermal_adaptive is false, else the first step (the temperature field is also advanced at the end of every communication step)"),
+    real!("solver.min_internal_step", min_internal_step, "s", None, 1e-12, 1.0, "Smallest internal or thermal step tried before a communication step is discarded"),
+    real!("solver.max_internal_step", max_internal_step, "s", None, 1e-9, 1e12, "Largest internal and thermal step of the error-controlled integrators (steps grow at most 4x per accepted step)"),
+    real!("solver.rtol", rtol, "", None, 1e-12, 1.0, "Relative tolerance of the journal's error-controlled integrator (solver.integrator = 2)"),
+    real!("solver.atol", atol, "m", Some("um"), 1e-15, 1e-3, "Absolute tolerance on the journal position (solver.integrator = 2)"),
+    real!("solver.atol_velocity", atol_velocity, "m/s", None, 1e-15, 1.0, "Absolute tolerance on the journal velocity (solver.integrator = 2)"),
     boolean!("solver.thermal_adaptive", thermal_adaptive, "Thermal step chosen from its local error estimate (true) or fixed at solver.thermal_step (false)"),
-    real!("solver.thermal_atol", thermal_atol, "K", None, 1e-9, false, 100.0, "Tolerance on the local error estimate of a thermal step (largest over the temperature field)"),
-    real!("solver.elastic_tolerance", elastic_tolerance, "", None, 1e-14, false, 0.1, "Relative pressure change ending the load-deformation iteration (paper eq. 27)"),
-    real!("solver.thermal_tolerance", thermal_tolerance, "", None, 1e-14, false, 0.1, "Relative change of T_max ending the thermal coupling iteration (paper eq. 28)"),
+    real!("solver.thermal_atol", thermal_atol, "K", None, 1e-9, 100.0, "Tolerance on the local error estimate of a thermal step (largest over the temperature field)"),
+    real!("solver.elastic_tolerance", elastic_tolerance, "", None, 1e-14, 0.1, "Relative pressure change ending the load-deformation iteration (paper eq. 27)"),
+    real!("solver.thermal_tolerance", thermal_tolerance, "", None, 1e-14, 0.1, "Relative change of T_max ending the thermal coupling iteration (paper eq. 28)"),
     int!("solver.max_coupling_iterations", max_coupling_iterations, 2, 100000, "Cap on coupling iterations per internal step"),
     ParamDef {
         name: "solver.integrator",
@@ -362,7 +359,6 @@ pub static PARAMS: &[ParamDef] = &[
         display_unit: None,
         kind: Kind::Integer,
         min: 0.0,
-        min_exclusive: false,
         max: 2.0,
         get: |p| p.integrator as i32 as f64,
         set: |p, v| {
@@ -410,13 +406,12 @@ impl ParamDef {
         match self.kind {
             Kind::Boolean => "1 (true, fmi2True) or 0 (false, fmi2False)".to_string(),
             _ => {
-                let lo = if self.min_exclusive { "(" } else { "[" };
                 let unit = if self.unit.is_empty() {
                     String::new()
                 } else {
                     format!(" {}", self.unit)
                 };
-                format!("{lo}{}, {}]{unit}", bound(self.min), bound(self.max))
+                format!("[{}, {}]{unit}", bound(self.min), bound(self.max))
             }
         }
     }
@@ -443,12 +438,7 @@ impl ParamDef {
             }
             _ => {}
         }
-        let below = if self.min_exclusive {
-            v <= self.min
-        } else {
-            v < self.min
-        };
-        if below || v > self.max {
+        if v < self.min || v > self.max {
             return refuse(format!("{v} is outside the admissible range"));
         }
         Ok(())

@@ -247,8 +247,7 @@ fn declared_min_and_max_are_the_enforced_bounds() {
             assert_eq!((*min, *max), (None, None), "{}", p.name);
             continue;
         }
-        // Every bound is declared (an exclusive lower bound cannot be: there is none).
-        assert!(!p.min_exclusive, "{}: exclusive lower bound", p.name);
+        // Every bound is declared.
         assert_eq!(*min, Some(p.min), "{}: declared min", p.name);
         assert_eq!(*max, Some(p.max), "{}: declared max", p.name);
         // Enforced through the FMI function: the bounds are accepted, just beyond refused.

@@ -583,12 +583,9 @@ pub fn documentation_html() -> Result<String, String> {
             if with_default {
                 let start = v.start.map(|x| display_value(v, x)).unwrap_or_default();
                 let range = match (v.source, v.kind) {
-                    (vars::Source::Param(p), Kind::Real | Kind::Integer) => format!(
-                        "{}{}, {}]",
-                        if p.min_exclusive { "(" } else { "[" },
-                        fmt_real(p.min),
-                        fmt_real(p.max)
-                    ),
+                    (vars::Source::Param(p), Kind::Real | Kind::Integer) => {
+                        format!("[{}, {}]", fmt_real(p.min), fmt_real(p.max))
+                    }
                     (vars::Source::Input(_), _) => "&ge; 0, finite".into(),
                     _ => String::new(),
                 };

@@ -191,7 +191,7 @@ fn build() -> Vec<Var> {
             unit: p.unit,
             display_unit: p.display_unit,
             description: p.description,
-            min: if p.kind == Kind::Boolean || p.min_exclusive {
+            min: if p.kind == Kind::Boolean {
                 None
             } else {
                 finite(p.min)
