@@ -1126,6 +1126,25 @@ mod tests {
         assert!(b.factor().is_err());
     }
 
+    /// The smallest grid the shell model takes (its stated limits: n_theta ≥ 3, n_z ≥ 1) is
+    /// built; smaller ones are refused with that message.
+    #[test]
+    fn the_smallest_grids_are_taken_and_smaller_ones_refused() {
+        let p = Params {
+            n_r_shell: 1,
+            ..Params::default()
+        };
+        let build = |nt, nz| {
+            let g = Grid::new(nt, nz, p.bearing_radius, p.bearing_width);
+            ElasticShell::with_ends(&p, &g, EndCondition::Free)
+        };
+        assert!(build(3, 1).is_ok());
+        for (nt, nz) in [(2, 1), (3, 0), (2, 4)] {
+            let e = build(nt, nz).unwrap_err();
+            assert!(e.contains("too small"), "{nt}x{nz}: {e}");
+        }
+    }
+
     /// The debug form names the grid of the shell (it holds large kernels that are not shown).
     #[test]
     fn debug_form_names_the_grid() {
