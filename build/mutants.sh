@@ -130,8 +130,8 @@ case "${1:-}" in
     # whose full run is clean (README "Mutation testing"), the shard chosen by the commit count
     # so that successive commits rotate through all of them. No baseline run (the suite has
     # just passed) and a fixed timeout.
-    CI_MODULES="anderson film grid"
-    CI_SHARDS=8
+    CI_MODULES="anderson film grid dynamics roughness linsolve contact"
+    CI_SHARDS=16
     n=$(git rev-list --count HEAD 2>/dev/null || echo 0)
     k=$((n % CI_SHARDS))
     echo "mutants.sh: CI shard $k/$CI_SHARDS of: $CI_MODULES" >&2
