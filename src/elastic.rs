@@ -1145,6 +1145,30 @@ mod tests {
         }
     }
 
+    /// A grid whose radius differs from the parameters' by more than 1e-12 relative (here
+    /// 1e-10) is refused as not matching; a zero width as bad geometry.
+    #[test]
+    fn a_grid_that_does_not_match_the_parameters_is_refused() {
+        let p = Params {
+            n_theta: 8,
+            n_z: 2,
+            n_r_shell: 1,
+            ..Params::default()
+        };
+        let g = Grid::new(8, 2, p.bearing_radius * (1.0 + 1e-10), p.bearing_width);
+        let e = ElasticShell::with_ends(&p, &g, EndCondition::Free).unwrap_err();
+        assert!(e.contains("does not match"), "{e}");
+        let g = Grid::new(8, 2, p.bearing_radius * (1.0 + 1e-14), p.bearing_width);
+        assert!(ElasticShell::with_ends(&p, &g, EndCondition::Free).is_ok());
+        let flat = Params {
+            bearing_width: 0.0,
+            ..p
+        };
+        let g = Grid::new(8, 2, p.bearing_radius, 0.0);
+        let e = ElasticShell::with_ends(&flat, &g, EndCondition::Free).unwrap_err();
+        assert!(e.contains("bad geometry"), "{e}");
+    }
+
     /// The debug form names the grid of the shell (it holds large kernels that are not shown).
     #[test]
     fn debug_form_names_the_grid() {

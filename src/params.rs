@@ -810,6 +810,29 @@ mod tests {
         }
     }
 
+    /// The kernel memory by its documented parts, at 144 × 24 with 4 shell layers (73 modes):
+    /// 8·144·24² = 663 552 bytes of real kernel, 16·73·24² = 672 768 of spectra, and with the
+    /// thermal model 16·73·24²·4 = 2 691 072 of thermal transfer.
+    #[test]
+    fn shell_kernel_bytes_counts_its_parts() {
+        let mut p = Params {
+            n_theta: 144,
+            n_z: 24,
+            n_r_shell: 4,
+            ..Params::default()
+        };
+        p.thermal_on = false;
+        assert_eq!(p.shell_kernel_bytes(), 663_552.0 + 672_768.0);
+        p.thermal_on = true;
+        assert_eq!(p.shell_kernel_bytes(), 663_552.0 + 672_768.0 + 2_691_072.0);
+        // Odd n_θ: ⌊n_θ/2⌋ + 1 modes (145 → 73).
+        p.n_theta = 145;
+        assert_eq!(
+            p.shell_kernel_bytes(),
+            8.0 * 145.0 * 576.0 + 672_768.0 + 2_691_072.0
+        );
+    }
+
     /// The bounds as the refusal messages print them: plain in [1e-4, 1e7) and for 0, in
     /// exponent form outside; the ranges with their brackets and unit, booleans by their two
     /// values.
