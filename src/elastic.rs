@@ -1167,6 +1167,28 @@ mod tests {
         let g = Grid::new(8, 2, p.bearing_radius, 0.0);
         let e = ElasticShell::with_ends(&flat, &g, EndCondition::Free).unwrap_err();
         assert!(e.contains("bad geometry"), "{e}");
+        // Each of the other geometry values zero or infinite (the grid built to match).
+        for (r_b, t) in [
+            (0.0, 2e-3),
+            (f64::INFINITY, 2e-3),
+            (12e-3, 0.0),
+            (12e-3, f64::INFINITY),
+        ] {
+            let q = Params {
+                bearing_radius: r_b,
+                shell_thickness: t,
+                ..p
+            };
+            let g = Grid::new(8, 2, r_b, p.bearing_width);
+            let e = ElasticShell::with_ends(&q, &g, EndCondition::Free).unwrap_err();
+            // (An infinite R_B already fails the match: inf − inf is NaN.)
+            let why = if r_b.is_finite() {
+                "bad geometry"
+            } else {
+                "does not match"
+            };
+            assert!(e.contains(why), "R_B {r_b}, t {t}: {e}");
+        }
     }
 
     /// The debug form names the grid of the shell (it holds large kernels that are not shown).
