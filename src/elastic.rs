@@ -1145,16 +1145,21 @@ mod tests {
         }
     }
 
-    /// A grid whose radius differs from the parameters' by more than 1e-12 relative (here
-    /// 1e-10) is refused as not matching; a zero width as bad geometry.
-    #[test]
-    fn a_grid_that_does_not_match_the_parameters_is_refused() {
-        let p = Params {
+    /// The parameters of an 8 × 2 grid with one shell layer.
+    fn tiny_params() -> Params {
+        Params {
             n_theta: 8,
             n_z: 2,
             n_r_shell: 1,
             ..Params::default()
-        };
+        }
+    }
+
+    /// A grid whose radius differs from the parameters' by more than 1e-12 relative (here
+    /// 1e-10) is refused as not matching; a zero width as bad geometry.
+    #[test]
+    fn a_grid_that_does_not_match_the_parameters_is_refused() {
+        let p = tiny_params();
         let g = Grid::new(8, 2, p.bearing_radius * (1.0 + 1e-10), p.bearing_width);
         let e = ElasticShell::with_ends(&p, &g, EndCondition::Free).unwrap_err();
         assert!(e.contains("does not match"), "{e}");
@@ -1194,12 +1199,7 @@ mod tests {
     /// The debug form names the grid of the shell (it holds large kernels that are not shown).
     #[test]
     fn debug_form_names_the_grid() {
-        let p = Params {
-            n_theta: 8,
-            n_z: 2,
-            n_r_shell: 1,
-            ..Params::default()
-        };
+        let p = tiny_params();
         let g = Grid::new(8, 2, p.bearing_radius, p.bearing_width);
         let sh = ElasticShell::with_ends(&p, &g, EndCondition::Free).unwrap();
         assert_eq!(
