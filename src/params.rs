@@ -810,6 +810,73 @@ mod tests {
         }
     }
 
+    /// Each relation between parameters at its boundary: the boundary value is admissible
+    /// (or, for the strict ones, refused) and the value a step beyond it is not.
+    #[test]
+    fn relations_hold_at_their_boundaries() {
+        let ok = |f: &dyn Fn(&mut Params)| {
+            let mut p = Params::default();
+            f(&mut p);
+            p.validate().is_ok()
+        };
+        // Combined roughness ≥ MIN_SIGMA (σ_J = 0: σ = σ_B exactly).
+        assert!(ok(
+            &|p| (p.bearing_roughness, p.journal_roughness) = (MIN_SIGMA, 0.0)
+        ));
+        assert!(!ok(
+            &|p| (p.bearing_roughness, p.journal_roughness) = (0.99 * MIN_SIGMA, 0.0)
+        ));
+        // journal.length ≥ bearing.width within 1e-9 relative.
+        assert!(ok(&|p| p.journal_length = p.bearing_width * (1.0 - 1e-9)));
+        assert!(!ok(&|p| p.journal_length = p.bearing_width * (1.0 - 1e-8)));
+        // min_internal_step ≤ internal_step and ≤ thermal_step.
+        assert!(ok(&|p| {
+            (p.internal_step, p.thermal_step) = (1e-5, 1e-4);
+            p.min_internal_step = 1e-5;
+        }));
+        assert!(!ok(&|p| {
+            (p.internal_step, p.thermal_step) = (1e-5, 1e-4);
+            p.min_internal_step = 2e-5;
+        }));
+        assert!(ok(&|p| {
+            (p.internal_step, p.thermal_step) = (1e-4, 1e-5);
+            p.min_internal_step = 1e-5;
+        }));
+        assert!(!ok(&|p| {
+            (p.internal_step, p.thermal_step) = (1e-4, 1e-5);
+            p.min_internal_step = 2e-5;
+        }));
+        // max_internal_step ≥ both steps.
+        assert!(ok(
+            &|p| p.max_internal_step = p.internal_step.max(p.thermal_step)
+        ));
+        assert!(!ok(
+            &|p| p.max_internal_step = 0.5 * p.internal_step.max(p.thermal_step)
+        ));
+        // The oil hole strictly narrower than the bearing.
+        assert!(!ok(&|p| p.oil_hole_diameter = p.bearing_width));
+        assert!(ok(&|p| p.oil_hole_diameter = 0.999 * p.bearing_width));
+        // At most MAX_CELLS = 2048 × 128 film cells (shell and heat models off).
+        let grid = |nt, nz| {
+            move |p: &mut Params| {
+                (p.n_theta, p.n_z) = (nt, nz);
+                (p.elastic_on, p.thermal_on) = (false, false);
+            }
+        };
+        assert!(ok(&grid(2048, 128)));
+        assert!(!ok(&grid(2048, 129)));
+        // At most MAX_THERMAL_UNKNOWNS = 2^22: 128 × 510 cells, 1 + 63 layers and 32 journal
+        // layers over 512 rings give (1 + 63)·65 280 + 32·512 = 4 194 304 exactly.
+        let heat = |nrj| {
+            move |p: &mut Params| {
+                (p.n_theta, p.n_z, p.n_r_shell, p.n_film, p.n_r_journal) = (128, 510, 1, 63, nrj);
+                p.elastic_on = false;
+            }
+        };
+        assert!(ok(&heat(32)));
+        assert!(!ok(&heat(33)));
+    }
+
     /// The kernel memory by its documented parts, at 144 × 24 with 4 shell layers (73 modes):
     /// 8·144·24² = 663 552 bytes of real kernel, 16·73·24² = 672 768 of spectra, and with the
     /// thermal model 16·73·24²·4 = 2 691 072 of thermal transfer.
