@@ -1194,6 +1194,22 @@ mod tests {
             };
             assert!(e.contains(why), "R_B {r_b}, t {t}: {e}");
         }
+        // The material: E > 0 and finite, −1 < ν < 1/2 (the bounds of an isotropic solid).
+        let g = Grid::new(8, 2, p.bearing_radius, p.bearing_width);
+        for (e, nu) in [(0.0, 0.3), (f64::INFINITY, 0.3), (7e10, -1.0), (7e10, 0.5)] {
+            let q = Params {
+                bearing_e: e,
+                bearing_nu: nu,
+                ..p
+            };
+            let err = ElasticShell::with_ends(&q, &g, EndCondition::Free).unwrap_err();
+            assert!(err.contains("bad material"), "E {e}, nu {nu}: {err}");
+        }
+        let q = Params {
+            bearing_nu: 0.4999,
+            ..p
+        };
+        assert!(ElasticShell::with_ends(&q, &g, EndCondition::Free).is_ok());
     }
 
     /// The debug form names the grid of the shell (it holds large kernels that are not shown).
