@@ -875,6 +875,21 @@ mod tests {
         };
         assert!(ok(&heat(32)));
         assert!(!ok(&heat(33)));
+        // At most MAX_KERNEL_BYTES = 2^30 of shell kernels: 480 × 128 with 15 shell layers and
+        // the heat model is exactly 2^30 (8·480·128² + 16·241·128²·16), 16 layers more.
+        let shell = |nrs| {
+            move |p: &mut Params| {
+                (p.n_theta, p.n_z, p.n_r_shell, p.n_film) = (480, 128, nrs, 5);
+            }
+        };
+        assert!(ok(&shell(15)));
+        assert!(!ok(&shell(16)));
+        // The kernels count with the elastic shell alone too: 512 × 512 cells, heat model off,
+        // need 2.15e9 bytes.
+        assert!(!ok(&|p| {
+            (p.n_theta, p.n_z) = (512, 512);
+            (p.elastic_on, p.thermal_on) = (true, false);
+        }));
     }
 
     /// The kernel memory by its documented parts, at 144 × 24 with 4 shell layers (73 modes):
