@@ -296,6 +296,9 @@ mod tests {
         assert_eq!(pchip_end_slope(-1.0, -5.0), 0.0);
         assert_eq!(pchip_end_slope(-1.0, 8.0), -3.0);
         assert_eq!(pchip_end_slope(-1.0, 2.0), -2.5);
+        // Just inside the 3|d₀| limit, and beyond it (d₀ = −2: the limit is −6).
+        assert_eq!(pchip_end_slope(-2.0, 5.0), -5.5);
+        assert_eq!(pchip_end_slope(-2.0, 16.0), -6.0);
     }
 
     /// Every interval of a five-point table with uneven spacing, its nodes exactly (the last
