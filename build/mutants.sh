@@ -136,8 +136,16 @@ case "${1:-}" in
     k=$((n % CI_SHARDS))
     echo "mutants.sh: CI shard $k/$CI_SHARDS of: $CI_MODULES" >&2
     for m in $CI_MODULES; do
-        run_module "$m" --shard "$k/$CI_SHARDS" --baseline skip --timeout 120 ||
-            status=$?
+        rc=0
+        run_module "$m" --shard "$k/$CI_SHARDS" --baseline skip --timeout 120 || rc=$?
+        # Exit 3 is "some mutants timed out" and none missed: a mutant that makes the tests
+        # hang is one they notice (the README's table counts timeouts as caught), e.g. GMRES
+        # with a broken Givens rotation that never converges.
+        if [ "$rc" = 3 ]; then
+            echo "mutants.sh: $m: timeouts only, counted as caught" >&2
+        elif [ "$rc" != 0 ]; then
+            status=$rc
+        fi
     done
     ;;
 all)
