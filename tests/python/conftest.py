@@ -74,3 +74,29 @@ def fmpy_input_derivatives_fix(monkeypatch):
         self.continuous = fixed
 
     monkeypatch.setattr(sim.Input, "__init__", init)
+
+
+# pythonfmu 0.7.0's exporter library (the Drivetrain FMU of test_coupling.py, loaded into this
+# process) registers `finalizePythonInterpreter` as a C exit handler. Inside a host that is
+# itself Python, that handler runs after the host interpreter has been torn down and reads its
+# freed memory (valgrind: "Invalid read ... finalizePythonInterpreter (Drivetrain.so) by
+# __run_exit_handlers"); glibc then aborts now and then with "corrupted double-linked list",
+# after every test has passed and been reported. The session therefore ends the process with
+# os._exit and pytest's own exit status once pytest is done, so that the C exit handlers (that
+# one among them) do not run. Nothing of the tests' outcome depends on it.
+_EXIT_STATUS = None
+
+
+def pytest_sessionfinish(session, exitstatus):
+    global _EXIT_STATUS
+    _EXIT_STATUS = int(exitstatus)
+
+
+@pytest.hookimpl(trylast=True)
+def pytest_unconfigure(config):
+    if _EXIT_STATUS is not None:
+        import sys
+
+        sys.stdout.flush()
+        sys.stderr.flush()
+        os._exit(_EXIT_STATUS)
