@@ -830,22 +830,15 @@ mod tests {
         assert!(ok(&|p| p.journal_length = p.bearing_width * (1.0 - 1e-9)));
         assert!(!ok(&|p| p.journal_length = p.bearing_width * (1.0 - 1e-8)));
         // min_internal_step ≤ internal_step and ≤ thermal_step.
-        assert!(ok(&|p| {
-            (p.internal_step, p.thermal_step) = (1e-5, 1e-4);
-            p.min_internal_step = 1e-5;
-        }));
-        assert!(!ok(&|p| {
-            (p.internal_step, p.thermal_step) = (1e-5, 1e-4);
-            p.min_internal_step = 2e-5;
-        }));
-        assert!(ok(&|p| {
-            (p.internal_step, p.thermal_step) = (1e-4, 1e-5);
-            p.min_internal_step = 1e-5;
-        }));
-        assert!(!ok(&|p| {
-            (p.internal_step, p.thermal_step) = (1e-4, 1e-5);
-            p.min_internal_step = 2e-5;
-        }));
+        for (internal, thermal) in [(1e-5, 1e-4), (1e-4, 1e-5)] {
+            for (min, admissible) in [(1e-5, true), (2e-5, false)] {
+                let steps = |p: &mut Params| {
+                    (p.internal_step, p.thermal_step, p.min_internal_step) =
+                        (internal, thermal, min)
+                };
+                assert_eq!(ok(&steps), admissible, "{internal} {thermal} {min}");
+            }
+        }
         // max_internal_step ≥ both steps.
         assert!(ok(
             &|p| p.max_internal_step = p.internal_step.max(p.thermal_step)
