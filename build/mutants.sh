@@ -13,11 +13,11 @@
 # missed, 3: some timed out). Equivalent mutants are excluded in .cargo/mutants.toml, each
 # with its reason in tests/mutants-accepted.md.
 #
-# Environment: MUTANTS_JOBS (parallel builds, default 1), MUTANTS_IN_PLACE=1 to mutate this
-# tree in place instead of a copy (CI does: its clone is throw-away, and it reuses target/),
-# MUTANTS_RE: test only the mutants whose name matches this regular expression (e.g. to
-# re-test the survivors after killing them), MUTANTS_ARGS: more cargo-mutants arguments
-# (split at spaces).
+# Environment: MUTANTS_JOBS (parallel builds, default 1), MUTANTS_OPT_LEVEL (the crate's,
+# default 1), MUTANTS_IN_PLACE=1 to mutate this tree in place instead of a copy (CI does: its
+# clone is throw-away, and it reuses target/), MUTANTS_RE: test only the mutants whose name
+# matches this regular expression (e.g. to re-test the survivors after killing them),
+# MUTANTS_ARGS: more cargo-mutants arguments (split at spaces).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 MUTANTS_VERSION=27.1.0
@@ -57,16 +57,23 @@ declare -A TESTS=(
     [thermal]="--lib --test thermal"
     [fmi2]="--lib --test fmi_abi --test fmi_model_description"
     [driver]="--lib --test core --test cli"
-    [model]="--test core --test tehd --test elastic --test fmi_abi"
+    [model]="--test core --test elastic --test fmi_abi --test stepping --test tehd -- --skip full_model_startup_trends_and_isothermal_comparison --skip a_huge_communication_step_costs_what_the_physics_needs"
 )
-# (`::` selects every unit test: their names are module paths, the integration tests' are not.)
+# (`::` selects every unit test: their names are module paths, the integration tests' are not.
+# `model` leaves out its two slowest tests (the whole default-grid start-up, 20–130 s, and the
+# 1000 s step, 14 s, at opt-level 1); cargo runs the binaries in this order and stops at the
+# first that fails, so the cheap ones come first.)
 # Cheapest to test first.
 ORDER="roughness contact anderson dynamics grid film linsolve params reynolds fmi2 thermal elastic driver model"
 
 NICE="nice -n 10"
-# The crate unoptimised (its dependencies stay at opt-level 3, Cargo.toml's package override):
-# a mutant then rebuilds in seconds instead of a minute, and the selected tests still run fast.
-export CARGO_PROFILE_TEST_OPT_LEVEL=${MUTANTS_OPT_LEVEL:-0} CARGO_PROFILE_TEST_DEBUG=0
+# The crate at opt-level 1 (its dependencies stay at opt-level 3, Cargo.toml's package
+# override) and without debug info: with incremental compilation a mutant rebuilds only the
+# codegen units it touches. Measured on `reynolds` (one mutated constant, `--lib --test
+# reynolds`): opt-level 1 builds in 3.5 s and runs the selected tests in 1.3 s, opt-level 0
+# builds in 2.3 s and runs them in 67 s; the test profile's opt-level 2 would rebuild for a
+# minute. Only the first build of a run is a full one (about a minute).
+export CARGO_PROFILE_TEST_OPT_LEVEL=${MUTANTS_OPT_LEVEL:-1} CARGO_PROFILE_TEST_DEBUG=0
 common=(--no-shuffle)
 if [ "${MUTANTS_IN_PLACE:-0}" = 1 ]; then
     common+=(--in-place)
