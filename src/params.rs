@@ -859,15 +859,18 @@ mod tests {
         assert!(ok(&grid(2048, 128)));
         assert!(!ok(&grid(2048, 129)));
         // At most MAX_THERMAL_UNKNOWNS = 2^22: 128 × 510 cells, 1 + 63 layers and 32 journal
-        // layers over 512 rings give (1 + 63)·65 280 + 32·512 = 4 194 304 exactly.
-        let heat = |nrj| {
+        // layers over 512 rings (n_z + 2 at most: an overhanging journal has two end rings) give
+        // (1 + 63)·65 280 + 32·512 = 4 194 304 exactly. 128 × 511 cells with 16 journal layers
+        // over 513 rings are 16 over (4 194 320), but would be 48 under with n_z − 2 rings.
+        let heat = |nz, nrj| {
             move |p: &mut Params| {
-                (p.n_theta, p.n_z, p.n_r_shell, p.n_film, p.n_r_journal) = (128, 510, 1, 63, nrj);
+                (p.n_theta, p.n_z, p.n_r_shell, p.n_film, p.n_r_journal) = (128, nz, 1, 63, nrj);
                 p.elastic_on = false;
             }
         };
-        assert!(ok(&heat(32)));
-        assert!(!ok(&heat(33)));
+        assert!(ok(&heat(510, 32)));
+        assert!(!ok(&heat(510, 33)));
+        assert!(!ok(&heat(511, 16)));
         // At most MAX_KERNEL_BYTES = 2^30 of shell kernels: 480 × 128 with 15 shell layers and
         // the heat model is exactly 2^30 (8·480·128² + 16·241·128²·16), 16 layers more.
         let shell = |nrs| {

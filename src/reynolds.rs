@@ -912,3 +912,59 @@ impl ReynoldsSolver {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The film checks of the assembly, each at its boundary: a thickness that is not finite
+    /// or above the sane bound is `NotFinite` (not a touch: the caller reports them
+    /// differently), the bound itself is admissible, and smooth surfaces touch at h = 0
+    /// exactly as well as below it.
+    #[test]
+    fn assembly_refuses_bad_and_touching_films_at_their_boundaries() {
+        let smooth = Surfaces {
+            rough: false,
+            sigma: 1e-6,
+            sigma_j: 0.7e-6,
+            sigma_b: 0.7e-6,
+            gamma: 1.0,
+        };
+        let h_max = 1e-3;
+        let run = |s: &Surfaces, h_mid: f64| {
+            let h = [2e-5, h_mid, 2e-5];
+            let mut f = FilmCoeffs::new(3);
+            let mut flow = FlowFactors::new(3);
+            f.assemble(s, &h, &[0.0; 3], &[0.01; 3], h_max, &mut flow)
+        };
+        assert_eq!(
+            run(&smooth, f64::NAN),
+            Err(AssembleError::NotFinite { cell: 1 })
+        );
+        assert_eq!(
+            run(&smooth, f64::INFINITY),
+            Err(AssembleError::NotFinite { cell: 1 })
+        );
+        assert_eq!(
+            run(&smooth, 2.0 * h_max),
+            Err(AssembleError::NotFinite { cell: 1 })
+        );
+        assert_eq!(run(&smooth, h_max), Ok(()));
+        assert_eq!(
+            run(&smooth, 0.0),
+            Err(AssembleError::Touch { cell: 1, h: 0.0 })
+        );
+        assert_eq!(
+            run(&smooth, -1e-7),
+            Err(AssembleError::Touch { cell: 1, h: -1e-7 })
+        );
+        assert_eq!(run(&smooth, 1e-9), Ok(()));
+        // Rough surfaces keep a flow thickness where the nominal gap closes.
+        let rough = Surfaces {
+            rough: true,
+            ..smooth
+        };
+        assert_eq!(run(&rough, 0.0), Ok(()));
+        assert_eq!(run(&rough, -2e-6), Ok(()));
+    }
+}
