@@ -22,6 +22,11 @@ impl History {
             History::constant(v)
         }
     }
+    /// The times of the history's knots strictly inside (a, b), in order: where its slope
+    /// changes.
+    pub fn knots_in(&self, a: f64, b: f64) -> impl Iterator<Item = f64> + '_ {
+        self.0.iter().map(|k| k.0).filter(move |&t| t > a && t < b)
+    }
     /// Value and slope at t (the slope of the segment starting at t).
     pub fn at(&self, t: f64) -> (f64, f64) {
         let p = &self.0;
@@ -68,6 +73,13 @@ pub struct Summary {
 
 /// Runs the model (already initialised) from its current time to `t_end` in communication
 /// steps of `dt`, calling `on_row` after each step (and once for the initial state).
+///
+/// A step gives the model the speed and its slope at the step start (as an FMI master gives
+/// an input and its derivative), so a step that spans a knot of the speed history (the end of
+/// a ramp) would carry the ramp's slope past it (a 1 s step over a 0.1 s ramp to 1000 rpm
+/// would drive the journal to 10 000 rpm): such a step is taken as several model steps, split
+/// at the knots of both histories, and records one row at its end. The load is held at its
+/// value at each piece's start.
 pub fn run(
     model: &mut Model,
     speed: &History,
@@ -122,13 +134,22 @@ pub fn run_with_stops(
             } else {
                 (model.time(), te - model.time())
             };
-            let (w, dw) = speed.at(ts);
-            let inputs = StepInputs {
-                speed: w,
-                speed_rate: dw,
-                load: load.at(ts).0,
-            };
-            model.step(h, &inputs)?;
+            let t_stop = ts + h;
+            let mut knots: Vec<f64> = speed
+                .knots_in(ts + 1e-12, t_stop - 1e-12)
+                .chain(load.knots_in(ts + 1e-12, t_stop - 1e-12))
+                .collect();
+            knots.sort_by(f64::total_cmp);
+            knots.dedup();
+            if knots.is_empty() {
+                model.step(h, &inputs_at(speed, load, ts))?;
+            } else {
+                knots.push(t_stop);
+                for &b in &knots {
+                    let a = model.time();
+                    model.step(b - a, &inputs_at(speed, load, a))?;
+                }
+            }
             let r = Row {
                 time: model.time(),
                 speed: speed.at(model.time()).0,
@@ -139,6 +160,16 @@ pub fn run_with_stops(
         }
     }
     Ok(rows)
+}
+
+/// The model's inputs from the histories at time t.
+fn inputs_at(speed: &History, load: &History, t: f64) -> StepInputs {
+    let (w, dw) = speed.at(t);
+    StepInputs {
+        speed: w,
+        speed_rate: dw,
+        load: load.at(t).0,
+    }
 }
 
 /// Summary of recorded rows for the load history `load`.

@@ -425,3 +425,54 @@ fn oil_hole_cells_hold_the_supply_pressure() {
     // centres 0.62 mm away; the next ones are 1.13 mm and 1.6 mm away).
     assert_eq!(n, 4, "{n} hole cells");
 }
+
+/// A communication step longer than the speed ramp: the driver gives the model the speed and
+/// its slope at each step's start, so a 0.25 s step from rest over the 0.1 s ramp to 1000 rpm
+/// would carry the ramp's slope to 2618 rpm at its end; it is split at the ramp's end instead.
+/// The outputs at 0.25 s and 0.5 s then equal those of a run in 0.05 s steps (whose steps end
+/// on the ramp's end anyway) to within what two step sequences of the error control may differ
+/// by: 5e-5 of the eccentricity ratio (2 nm, 2 solver.atol) and 1e-4 of the friction torque
+/// (rigid, isothermal, 36 x 8: both at the steady 1000 rpm point by then).
+#[test]
+fn a_long_communication_step_ends_the_ramp_where_it_ends() {
+    let run = |step: f64| {
+        let mut p = rigid_isothermal();
+        (p.n_theta, p.n_z) = (36, 8);
+        let mut m = Model::new(p).unwrap();
+        m.initialize(0.0, 1000.0).unwrap();
+        let speed = History::ramp(1000.0 * std::f64::consts::PI / 30.0, 0.1);
+        driver::run(
+            &mut m,
+            &speed,
+            &History::constant(1000.0),
+            0.5,
+            step,
+            |_| {},
+        )
+        .unwrap()
+    };
+    let long = run(0.25);
+    let short = run(0.05);
+    assert_eq!(long.len(), 3);
+    for r in &long[1..] {
+        let s = short
+            .iter()
+            .find(|s| (s.time - r.time).abs() < 1e-9)
+            .expect("the short run ends a step there");
+        let (a, b) = (&r.outputs, &s.outputs);
+        assert!(
+            (a.eccentricity_ratio - b.eccentricity_ratio).abs() < 5e-5,
+            "t = {}: eccentricity ratio {} against {}",
+            r.time,
+            a.eccentricity_ratio,
+            b.eccentricity_ratio
+        );
+        assert!(
+            (a.friction_torque / b.friction_torque - 1.0).abs() < 1e-4,
+            "t = {}: friction torque {} against {}",
+            r.time,
+            a.friction_torque,
+            b.friction_torque
+        );
+    }
+}
