@@ -101,13 +101,13 @@ fn solver_statistics_of_a_short_run_are_pinned() {
     assert_eq!(
         stats,
         StepStats {
-            steps_accepted: 72,
+            steps_accepted: 74,
             steps_rejected: 8,
             steps_failed: 0,
             steps_forced: 0,
             kink_retries: 1,
-            reynolds_solves: 382,
-            coupling_passes: 373,
+            reynolds_solves: 391,
+            coupling_passes: 382,
             stiffness_updates: 15,
             thermal_steps: 14,
             thermal_rejected: 3,
@@ -254,4 +254,60 @@ fn fixed_step_integrators_remain_available() {
     for f in [f_rk4, f_li] {
         assert!((f - f_ros).abs() < 0.01 * LOAD, "{f} vs {f_ros} N");
     }
+}
+
+/// Heat-up at constant speed (36 x 8 full model, 1 kN, 1000 rpm from its steady isothermal
+/// start) for `duration` s in communication steps of `step` s: the outputs at each
+/// communication point and the solver statistics.
+fn heat_up(duration: f64, step: f64) -> (Vec<Row>, StepStats) {
+    let mut m = Model::new(grid(36, 8)).unwrap();
+    m.initialize_at_speed(0.0, LOAD, omega_max()).unwrap();
+    let rows = driver::run(
+        &mut m,
+        &History::constant(omega_max()),
+        &History::constant(LOAD),
+        duration,
+        step,
+        |_| {},
+    )
+    .unwrap();
+    (rows, *m.total_stats())
+}
+
+/// The multi-rate link extrapolates the film's heat-model fields (viscosity, bore and journal
+/// thermal growth) along their last heat step's rates between heat steps. Without it each heat
+/// step's end changed them by the whole step's change at once, the journal had to follow a
+/// jump to its new equilibrium, and the steps after every heat step fell back to ~10 µs.
+/// Measured on this run (10 s of heat-up, 2.85 K, at 1000 rpm in 1 s communication steps):
+/// 728 / 501 journal steps accepted / rejected without the extrapolation (switched off by
+/// hand), 231 / 5 with it; the bound of 500 steps in all sits between the two. Accuracy: the
+/// same run in 0.1 s communication steps (every heat step ends on one, so ten times more
+/// ends) agrees at every whole second to within 8 solver.atol (8e-9 m, 2e-4 of the clearance;
+/// measured 2.1e-9 m with the extrapolation, 1.8e-8 m without it) and 0.01 K, 5
+/// solver.thermal_atol, 0.35 % of the rise (measured 5.1e-3 K, 2.0e-3 K without it).
+#[test]
+fn heat_model_fields_are_extrapolated_between_heat_steps() {
+    let (rows, stats) = heat_up(10.0, 1.0);
+    let steps = stats.steps_accepted + stats.steps_rejected;
+    assert!(steps <= 500, "{stats:?}");
+    let (fine, _) = heat_up(10.0, 0.1);
+    let p = grid(36, 8);
+    let (mut dx, mut dt) = (0.0f64, 0.0f64);
+    for r in &rows {
+        let f = fine
+            .iter()
+            .find(|f| (f.time - r.time).abs() < 1e-9)
+            .expect("the fine run has every whole second");
+        let (a, b) = (&r.outputs, &f.outputs);
+        dx = dx.max((a.journal_x - b.journal_x).hypot(a.journal_y - b.journal_y));
+        dt = dt.max((a.max_temperature - b.max_temperature).abs());
+    }
+    assert!(dx <= 8.0 * p.atol, "orbit differs by {dx:e} m");
+    assert!(
+        dt <= 5.0 * p.thermal_atol,
+        "peak temperature differs by {dt:e} K"
+    );
+    // The run heats up as measured (2.85 K), so that there is something to extrapolate.
+    let rise = rows.last().unwrap().outputs.max_temperature - rows[0].outputs.max_temperature;
+    assert!((2.5..3.2).contains(&rise), "heat-up of {rise} K");
 }

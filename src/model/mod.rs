@@ -34,7 +34,7 @@ mod thermal_link;
 pub use error::{Failure, ModelError};
 pub use limits::Limit;
 pub use outputs::{OutputDef, Outputs, OUTPUTS};
-pub use state::{FilmForces, State, StepInputs, INITIAL_SPEED, JACOBIAN_REFRESH};
+pub use state::{FieldRates, FilmForces, State, StepInputs, INITIAL_SPEED, JACOBIAN_REFRESH};
 pub use stats::StepStats;
 
 use checks::{check_capacity, check_finite, check_load, check_speed};
@@ -163,6 +163,11 @@ impl Model {
             delta_tb: vec![0.0; n],
             delta_tj: vec![0.0; grid.n_z],
             eta: vec![viscosity(&params, params.oil_supply_temperature); n],
+            field_rates: FieldRates {
+                ln_eta: vec![0.0; n],
+                delta_tb: vec![0.0; n],
+                delta_tj: vec![0.0; grid.n_z],
+            },
             ..State::empty()
         };
         let thermal = if params.thermal_on {
@@ -369,6 +374,16 @@ impl Model {
         st.h_heat_next = self.core.params.thermal_step;
         st.h_heat_prev = 0.0;
         st.h_prev = 0.0;
+        st.fields_time = t0;
+        let r = &mut st.field_rates;
+        for v in r
+            .ln_eta
+            .iter_mut()
+            .chain(&mut r.delta_tb)
+            .chain(&mut r.delta_tj)
+        {
+            *v = 0.0;
+        }
         for v in st
             .thermal_rate
             .shell

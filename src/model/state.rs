@@ -90,6 +90,25 @@ pub struct State {
     /// the present one.
     pub delta_prev: Vec<f64>,
     pub h_prev: f64,
+    /// Multi-rate extrapolation of the fields the film takes from the heat model (error-
+    /// controlled scheme): their rates over the last accepted heat step, and the time the
+    /// present `eta`, `delta_tb` and `delta_tj` belong to. Between heat steps the journal's
+    /// solves see these fields moved on linearly in time (the viscosity in its logarithm), so
+    /// that a heat step's end changes them only by what the extrapolation missed instead of
+    /// the whole step's change. Zero rates at the initial equilibrium.
+    pub field_rates: FieldRates,
+    pub fields_time: f64,
+}
+
+/// Rates of change of the heat model's fields in the film [1/s of ln η, m/s, m/s].
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct FieldRates {
+    /// d ln η / dt per cell.
+    pub ln_eta: Vec<f64>,
+    /// d δ_T,B / dt per cell.
+    pub delta_tb: Vec<f64>,
+    /// d δ_T,J / dt per axial cell.
+    pub delta_tj: Vec<f64>,
 }
 
 /// Internal steps between refreshes of the finite-difference stiffness.
@@ -129,6 +148,38 @@ impl State {
             .clone_from(&other.thermal_rate.journal);
         self.delta_prev.clone_from(&other.delta_prev);
         self.h_prev = other.h_prev;
+        self.field_rates
+            .ln_eta
+            .clone_from(&other.field_rates.ln_eta);
+        self.field_rates
+            .delta_tb
+            .clone_from(&other.field_rates.delta_tb);
+        self.field_rates
+            .delta_tj
+            .clone_from(&other.field_rates.delta_tj);
+        self.fields_time = other.fields_time;
+    }
+
+    /// Moves the film's heat-model fields on to time `t` along their rates (a no-op at their
+    /// own time or with zero rates).
+    pub(crate) fn advance_fields(&mut self, t: f64) {
+        let dt = t - self.fields_time;
+        if dt == 0.0 {
+            return;
+        }
+        let r = &self.field_rates;
+        for (e, &q) in self.eta.iter_mut().zip(&r.ln_eta) {
+            if q != 0.0 {
+                *e *= (q * dt).exp();
+            }
+        }
+        for (d, &q) in self.delta_tb.iter_mut().zip(&r.delta_tb) {
+            *d += q * dt;
+        }
+        for (d, &q) in self.delta_tj.iter_mut().zip(&r.delta_tj) {
+            *d += q * dt;
+        }
+        self.fields_time = t;
     }
 }
 
@@ -153,6 +204,9 @@ impl State {
             ("delta_tb", self.delta_tb.len(), n),
             ("eta", self.eta.len(), n),
             ("delta_tj", self.delta_tj.len(), n_z),
+            ("field_rates.ln_eta", self.field_rates.ln_eta.len(), n),
+            ("field_rates.delta_tb", self.field_rates.delta_tb.len(), n),
+            ("field_rates.delta_tj", self.field_rates.delta_tj.len(), n_z),
             ("thermal.shell", self.thermal.shell.len(), thermal[0]),
             ("thermal.film", self.thermal.film.len(), thermal[1]),
             ("thermal.journal", self.thermal.journal.len(), thermal[2]),
@@ -190,8 +244,9 @@ impl State {
             ("h_heat_next", self.h_heat_next),
             ("h_heat_prev", self.h_heat_prev),
             ("h_prev", self.h_prev),
+            ("fields_time", self.fields_time),
         ];
-        let arrays: [(&str, &[f64]); 25] = [
+        let arrays: [(&str, &[f64]); 28] = [
             ("pos", &self.pos),
             ("vel", &self.vel),
             ("p", &self.p),
@@ -206,6 +261,9 @@ impl State {
             ("thermal_rate.shell", &self.thermal_rate.shell),
             ("thermal_rate.film", &self.thermal_rate.film),
             ("thermal_rate.journal", &self.thermal_rate.journal),
+            ("field_rates.ln_eta", &self.field_rates.ln_eta),
+            ("field_rates.delta_tb", &self.field_rates.delta_tb),
+            ("field_rates.delta_tj", &self.field_rates.delta_tj),
             ("forces.f_h", &f.f_h),
             ("forces.f_c", &f.f_c),
             ("jac_k", &self.jac_k),
@@ -328,6 +386,8 @@ impl State {
             },
             delta_prev: Vec::new(),
             h_prev: 0.0,
+            field_rates: FieldRates::default(),
+            fields_time: 0.0,
         }
     }
 }

@@ -33,9 +33,13 @@
 //! deformation iteration starts from a deflection extrapolated in time from the last two step
 //! starts.
 //!
-//! The controllers' state (proposed steps, the last heat step and rate, the stiffness and its
-//! age, the predictor's last start deflection and step) lives in [`State`], so a restored
-//! state replays bit-identically.
+//! Between heat steps each journal stage sees the heat model's fields (viscosity, thermal
+//! growth) extrapolated to its time along the last heat step's rates ([`State::advance_fields`],
+//! docs/model.md §7), so that a heat step's end does not jump the journal's equilibrium.
+//!
+//! The controllers' state (proposed steps, the last heat step and rate, the fields' rates, the
+//! stiffness and its age, the predictor's last start deflection and step) lives in [`State`],
+//! so a restored state replays bit-identically.
 #![forbid(unsafe_code)]
 
 use super::checks::{check_capacity, check_finite, check_load, check_speed};
@@ -174,6 +178,7 @@ fn advance_fixed(
     let load = inputs.load;
     let t0 = st.time;
     let omega0 = speed_at(inputs, t_comm, t0);
+    st.advance_fields(t0);
     let (f0, reused) = start_forces(core, ws, st, omega0, stats)?;
     let y0: Y = [st.pos[0], st.pos[1], st.vel[0], st.vel[1]];
     let y1 = match core.params.integrator {
@@ -251,6 +256,7 @@ fn ros2_attempt(
     let t0 = st.time;
     let omega0 = speed_at(inputs, t_comm, t0);
     let omega1 = speed_at(inputs, t_comm, t0 + h);
+    st.advance_fields(t0);
     let (f0, reused) = start_forces(core, ws, st, omega0, stats)?;
     let (k, d, f_omega) = jacobians(core, ws, st, (&f0, reused), omega0, stats)?;
     let d = w_damping.copied().unwrap_or(d);
@@ -265,6 +271,8 @@ fn ros2_attempt(
     let y2 = ros.stage2_point(&y0, &k1);
     check_journal(core, &y2, t0)?;
     let predicted = predict_deflection(core, st, h);
+    // The second stage at t + h sees the heat model's fields there (extrapolated).
+    st.advance_fields(t0 + h);
     let mut f2 = ws
         .solver
         .evaluate(core, st, [y2[0], y2[1]], [y2[2], y2[3]], omega1);

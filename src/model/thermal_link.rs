@@ -5,7 +5,7 @@
 
 use super::coupling::FilmSolver;
 use super::error::{failed, Failure, ModelError};
-use super::state::State;
+use super::state::{FieldRates, State};
 use super::stats::StepStats;
 use super::Core;
 use crate::params::Params;
@@ -23,6 +23,9 @@ pub(crate) struct ThermalLink {
     start: ThermalState,
     /// The iterate of the eq. 28 iteration while its check pass runs.
     iterate: ThermalState,
+    /// The film's fields (ln η, δ_T,B, δ_T,J) as extrapolated to the end of the heat step,
+    /// before its temperatures replace them: what the new field rates correct.
+    extrapolated: FieldRates,
 }
 
 impl ThermalLink {
@@ -37,6 +40,11 @@ impl ThermalLink {
             dt_journal: vec![0.0; n_z],
             start,
             iterate,
+            extrapolated: FieldRates {
+                ln_eta: vec![0.0; n],
+                delta_tb: vec![0.0; n],
+                delta_tj: vec![0.0; n_z],
+            },
         }
     }
 }
@@ -196,6 +204,12 @@ pub(crate) fn heat_update(
     let p = &core.params;
     let dt = st.thermal_pending;
     save_start(link, st);
+    let x = &mut link.extrapolated;
+    for (l, &e) in x.ln_eta.iter_mut().zip(&st.eta) {
+        *l = e.ln();
+    }
+    x.delta_tb.copy_from_slice(&st.delta_tb);
+    x.delta_tj.copy_from_slice(&st.delta_tj);
     let mut t_max = thermal_solve(core, link, solver, st, omega, dt, InitialGuess::Zero)?;
     stats.thermal_solves += 1;
     apply_temperatures(core, link, solver, st);
@@ -260,9 +274,20 @@ fn error_estimate(link: &ThermalLink, st: &State, h: f64) -> f64 {
 }
 
 /// Accepts the heat step of [`heat_update`]: its rate and length become the controller's
-/// history, nothing is pending.
+/// history, nothing is pending; the film's fields take the rates of this step (their change
+/// over it: the extrapolated value's rate corrected by what it missed at the step's end).
 pub(crate) fn commit_heat(link: &ThermalLink, st: &mut State) {
     let h = st.thermal_pending;
+    let x = &link.extrapolated;
+    let r = &mut st.field_rates;
+    for c in 0..r.ln_eta.len() {
+        r.ln_eta[c] += (st.eta[c].ln() - x.ln_eta[c]) / h;
+        r.delta_tb[c] += (st.delta_tb[c] - x.delta_tb[c]) / h;
+    }
+    for k in 0..r.delta_tj.len() {
+        r.delta_tj[k] += (st.delta_tj[k] - x.delta_tj[k]) / h;
+    }
+    st.fields_time = st.time;
     for (r, (t, s)) in [
         (
             &mut st.thermal_rate.shell,
