@@ -455,21 +455,21 @@ impl ReynoldsSolver {
         let g = &self.grid;
         let (dx, dz) = (g.dx(), g.dz);
         for c in 0..g.len() {
-            for (what, v) in [("k_x", f.kx[c]), ("k_z", f.kz[c])] {
-                if !(v.is_finite() && v > 0.0) {
+            // The conductances must be positive (a zero one disconnects the cell), the Couette
+            // film and the squeeze source only finite.
+            for (what, v, positive) in [
+                ("k_x", f.kx[c], true),
+                ("k_z", f.kz[c], true),
+                ("Couette film", f.couette[c], false),
+                ("squeeze source", f.squeeze[c], false),
+            ] {
+                if !v.is_finite() || (positive && !(v > 0.0)) {
                     return Err(ReynoldsError::BadCoefficient {
                         cell: c,
                         what,
                         value: v,
                     });
                 }
-            }
-            if !f.couette[c].is_finite() || !f.squeeze[c].is_finite() {
-                return Err(ReynoldsError::BadCoefficient {
-                    cell: c,
-                    what: "Couette/squeeze",
-                    value: f.couette[c] + f.squeeze[c],
-                });
             }
         }
         for k in 0..g.n_z {
@@ -916,6 +916,154 @@ impl ReynoldsSolver {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Film coefficients of a smooth wedge on a 16 x 4 grid and its solver.
+    fn wedge() -> (Grid, FilmCoeffs, ReynoldsSolver) {
+        let g = Grid::new(16, 4, 0.05, 0.05);
+        let mut f = FilmCoeffs::new(g.len());
+        for k in 0..g.n_z {
+            for i in 0..g.n_theta {
+                let c = g.idx(i, k);
+                let h = 4e-5 * (1.0 + 0.8 * g.cos[i]);
+                f.kx[c] = h.powi(3) / (12.0 * 0.01);
+                f.kz[c] = f.kx[c];
+                f.couette[c] = h;
+            }
+        }
+        let s = ReynoldsSolver::new(&g, &[]).unwrap();
+        (g, f, s)
+    }
+
+    /// Each coefficient check at its boundary, with the coefficient and value it reports:
+    /// the conductances must be finite and positive, the Couette film and squeeze source finite
+    /// (zero and negative admissible).
+    #[test]
+    fn bad_coefficients_are_refused_with_what_and_where() {
+        let (g, f0, mut s) = wedge();
+        let (mut p, mut rhs) = (vec![0.0; g.len()], vec![0.0; g.len()]);
+        let bad = |v: f64, what: &'static str| {
+            Err::<LcpStats, _>(ReynoldsError::BadCoefficient {
+                cell: 5,
+                what,
+                value: v,
+            })
+        };
+        let mut solve = |set: &dyn Fn(&mut FilmCoeffs)| {
+            let mut f = f0.clone();
+            set(&mut f);
+            p.iter_mut().for_each(|v| *v = 0.0);
+            s.solve(&f, 10.0, &mut p, &mut rhs)
+        };
+        for v in [0.0, -1e-12, f64::INFINITY] {
+            assert_eq!(solve(&|f| f.kx[5] = v), bad(v, "k_x"));
+            assert_eq!(solve(&|f| f.kz[5] = v), bad(v, "k_z"));
+        }
+        assert!(matches!(
+            solve(&|f| f.kx[5] = f64::NAN),
+            Err(ReynoldsError::BadCoefficient { cell: 5, what: "k_x", value }) if value.is_nan()
+        ));
+        for v in [f64::INFINITY, f64::NEG_INFINITY] {
+            assert_eq!(solve(&|f| f.couette[5] = v), bad(v, "Couette film"));
+            assert_eq!(solve(&|f| f.squeeze[5] = v), bad(v, "squeeze source"));
+        }
+        assert!(solve(&|f| f.couette[5] = 0.0).is_ok());
+        assert!(solve(&|f| f.squeeze[5] = -1e-3).is_ok());
+        assert!(solve(&|_| ()).is_ok());
+    }
+
+    /// The counters: solves, factorisations and back-substitutions, each counted as done.
+    #[test]
+    fn the_solver_counts_its_work() {
+        let (g, f, mut s) = wedge();
+        let (mut p, mut rhs) = (vec![0.0; g.len()], vec![0.0; g.len()]);
+        assert_eq!(
+            (s.solve_count(), s.factorizations(), s.back_substitutions()),
+            (0, 0, 0)
+        );
+        let mut iterations = 0;
+        for _ in 0..2 {
+            p.iter_mut().for_each(|v| *v = 1.0);
+            iterations += s.solve(&f, 10.0, &mut p, &mut rhs).unwrap().iterations as u64;
+        }
+        assert_eq!(s.solve_count(), 2);
+        // One factorisation and one solve per active-set iteration (the wedge cavitates, so
+        // the set changes once at least from the all-pressurised start).
+        assert!(iterations >= 4, "{iterations} active-set iterations");
+        assert_eq!(s.factorizations(), iterations);
+        assert_eq!(s.back_substitutions(), iterations);
+    }
+
+    /// The harmonic mean of two face conductances and its derivative where both vanish: 0, not
+    /// 0/0.
+    #[test]
+    fn harmonic_mean_of_two_zeros_is_zero() {
+        assert_eq!(harmonic(0.0, 0.0), 0.0);
+        assert_eq!(harmonic_derivative(0.0, 0.0, 1.0, 2.0), 0.0);
+        assert_eq!(harmonic(1.0, 3.0), 1.5);
+        assert_eq!(harmonic_derivative(1.0, 3.0, 1.0, 0.0), 2.0 * 9.0 / 16.0);
+    }
+
+    /// The Couette face flux's derivative against central differences of the face flux, in the
+    /// blend band of the contact-zone upwinding (0 < w < 1 and w changing with h), on rough
+    /// surfaces: relative 1e-6 (differences of step 1e-4 σ of smooth closed forms; the
+    /// coefficient derivatives themselves are such differences, ~1e-9).
+    #[test]
+    fn couette_face_derivative_matches_differences_in_the_blend_band() {
+        let sigma = 1e-6;
+        let rough = Surfaces {
+            rough: true,
+            sigma,
+            sigma_j: sigma / 2f64.sqrt(),
+            sigma_b: sigma / 2f64.sqrt(),
+            gamma: 1.0,
+        };
+        let coeffs = |h: [f64; 2]| {
+            let mut f = FilmCoeffs::new(2);
+            let mut flow = FlowFactors::new(2);
+            f.assemble(&rough, &h, &[0.0; 2], &[0.01; 2], 1e-3, &mut flow)
+                .unwrap();
+            (f, flow)
+        };
+        for (h, dh) in [
+            ([1.8 * sigma, 2.4 * sigma], [1.0, 0.3]),
+            ([2.4 * sigma, 1.8 * sigma], [0.3, -1.0]),
+            ([2.9 * sigma, 1.2 * sigma], [-0.5, 1.0]),
+        ] {
+            let (f, _) = coeffs(h);
+            let mut d = FilmCoeffs::new(2);
+            f.derivatives(&rough, &h, &[0.0; 2], &[0.01; 2], &mut d);
+            assert!(f.upwind[0] > 0.0 && f.upwind[0] < 1.0, "{:?}", f.upwind);
+            let e = 1e-4 * sigma;
+            let at = |s: f64| {
+                let (g, _) = coeffs([h[0] + s * e * dh[0], h[1] + s * e * dh[1]]);
+                couette_face(&g, 0, 1)
+            };
+            let fd = (at(1.0) - at(-1.0)) / (2.0 * e);
+            let an = couette_face_derivative(&f, &d, 0, 1, dh[0], dh[1]);
+            assert!(
+                (an - fd).abs() <= 1e-6 * fd.abs(),
+                "h {h:?}: {an} against {fd}"
+            );
+        }
+    }
+
+    /// Every error prints what went wrong with its figures.
+    #[test]
+    fn errors_print_their_figures() {
+        let s = ReynoldsError::ActiveSetCycling {
+            iterations: 7,
+            changes: 3,
+        }
+        .to_string();
+        assert!(s.contains('7') && s.contains("3 cells"), "{s}");
+        let s = ReynoldsError::BadCoefficient {
+            cell: 12,
+            what: "k_z",
+            value: -2.5,
+        }
+        .to_string();
+        assert!(s.contains("k_z = -2.5") && s.contains("cell 12"), "{s}");
+    }
 
     /// The film checks of the assembly, each at its boundary: a thickness that is not finite
     /// or above the sane bound is `NotFinite` (not a touch: the caller reports them
