@@ -433,7 +433,7 @@ impl ElasticShell {
             }
 
             // Elastic kernel: real part of the mode-m term of the inverse DFT.
-            let w_m = if m == 0 || 2 * m == n { 1.0 } else { 2.0 };
+            let w_m = dft_weight(m, n);
             let amp = area / (16.0 * n as f64) * w_m * (2.0 + 2.0 * om.re);
             for k in 0..nz {
                 for (eta, y_eta) in y.chunks_exact(neq).enumerate() {
@@ -655,7 +655,7 @@ impl ElasticShell {
         }
         // Per-mode transfer, with the inverse-DFT weight w_m/n folded in.
         for m in 0..n_modes {
-            let w = if m == 0 || 2 * m == n { 1.0 } else { 2.0 } / n as f64;
+            let w = dft_weight(m, n) / n as f64;
             let t_m = &self.t_hat[m * nkl..(m + 1) * nkl];
             for k in 0..nz {
                 let theta = &self.thermal_transfer[(m * nz + k) * nkl..(m * nz + k + 1) * nkl];
@@ -819,6 +819,17 @@ fn element_thermal_load(
         }
     }
     f
+}
+
+/// Weight of Fourier mode m (0 ≤ m ≤ n/2) in the inverse real DFT of length n: 1 for the mean
+/// and, for even n, the Nyquist mode (their own conjugates), 2 for the others (each stands for
+/// itself and its conjugate n − m).
+fn dft_weight(m: usize, n: usize) -> f64 {
+    if m == 0 || 2 * m == n {
+        1.0
+    } else {
+        2.0
+    }
 }
 
 /// Reference solution by one sparse Cholesky solve of the assembled 3D stiffness (no Fourier
@@ -1065,6 +1076,21 @@ mod tests {
                     "{nt}x{nz}x{nr} {ends:?}: thermal cell {c} {f:e} vs direct {d:e}"
                 );
             }
+        }
+    }
+
+    #[test]
+    fn dft_weights_count_each_conjugate_pair_once() {
+        assert_eq!(dft_weight(0, 8), 1.0);
+        assert_eq!(dft_weight(4, 8), 1.0);
+        assert_eq!(dft_weight(2, 8), 2.0);
+        assert_eq!(dft_weight(3, 8), 2.0);
+        assert_eq!(dft_weight(3, 7), 2.0);
+        assert_eq!(dft_weight(0, 7), 1.0);
+        // The weights of the modes 0..=n/2 sum to n: the inverse DFT of a constant is itself.
+        for n in [7, 8, 36, 144] {
+            let sum: f64 = (0..=n / 2).map(|m| dft_weight(m, n)).sum();
+            assert_eq!(sum, n as f64, "n = {n}");
         }
     }
 
