@@ -15,6 +15,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.ticker  # noqa: E402
 
 src = sys.argv[1] if len(sys.argv) > 1 else "target/startup_work_precision.csv"
 dst = sys.argv[2] if len(sys.argv) > 2 else "docs/work_precision.png"
@@ -35,6 +36,12 @@ for ax, key, label in [
             if r["tolerance_factor"] not in ("", "NaN", "nan"):
                 ax.annotate(f"x{float(r['tolerance_factor']):g}", (xi, yi), textcoords="offset points", xytext=(4, 4))
     ax.set_xlabel(label)
+    # Ticks at 1, 2, 5 per decade, labelled plainly: the default minor labels of a log axis
+    # spanning about one decade overlap.
+    for axis in (ax.xaxis, ax.yaxis):
+        axis.set_major_locator(matplotlib.ticker.LogLocator(base=10, subs=(1.0, 2.0, 5.0)))
+        axis.set_major_formatter(matplotlib.ticker.FuncFormatter(lambda v, _: f"{v:g}"))
+        axis.set_minor_formatter(matplotlib.ticker.NullFormatter())
     ax.set_ylabel("CPU time [s]")
     ax.grid(True, which="both", alpha=0.3)
     ax.legend()
