@@ -518,14 +518,10 @@ impl ElasticShell {
         })
     }
 
-    /// Number of bore cells n_theta·n_z.
+    /// Number of bore cells n_theta·n_z (never 0: the input check asks for 3 at least).
+    #[allow(clippy::len_without_is_empty)]
     pub fn len(&self) -> usize {
         self.n_theta * self.n_z
-    }
-
-    /// Always false (a shell has at least 3 cells).
-    pub fn is_empty(&self) -> bool {
-        self.len() == 0
     }
 
     /// Number of shell elements n_theta·n_z·n_r_shell (length of the `dt_shell` array).
@@ -537,12 +533,14 @@ impl ElasticShell {
     pub fn influence(&self, target: usize, source: usize) -> f64 {
         let n = self.n_theta;
         let (j, k) = (target % n, target / n);
-        let (xi, eta) = (source % n, source / n);
+        let eta = source / n;
         assert!(
             k < self.n_z && eta < self.n_z,
             "elastic: cell index out of range"
         );
-        let s = (xi + n - j) % n;
+        // The circumferential offset of the source from the target, (ξ − j) mod n with
+        // ξ = source mod n (source ≡ ξ mod n).
+        let s = (source + n - j) % n;
         self.kernel[(k * self.n_z + eta) * n + s]
     }
 
