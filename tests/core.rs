@@ -476,3 +476,24 @@ fn a_long_communication_step_ends_the_ramp_where_it_ends() {
         );
     }
 }
+
+/// A user-supplied contact law needs rough surfaces (it maps h/σ to a pressure): refused with
+/// smooth ones, taken with rough ones (its effect on the contact force: tests/cli.rs,
+/// `steady_with_a_tabulated_contact_law`).
+#[test]
+fn a_contact_law_needs_rough_surfaces() {
+    let table = || {
+        Box::new(
+            journal_bearing::contact::TabulatedContact::new(1e-6, 1e9, &[(0.0, 1e8), (4.0, 1e3)])
+                .unwrap(),
+        )
+    };
+    let mut p = rigid_isothermal();
+    (p.n_theta, p.n_z) = (36, 8);
+    assert!(Model::with_contact_law(p.clone(), table()).is_ok());
+    p.roughness_on = false;
+    let e = Model::with_contact_law(p, table())
+        .err()
+        .expect("smooth surfaces refused");
+    assert!(e.to_string().contains("model.roughness = true"), "{e}");
+}
