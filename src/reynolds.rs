@@ -971,6 +971,54 @@ mod tests {
         assert!(solve(&|_| ()).is_ok());
     }
 
+    /// θ is periodic: the solution of a film turned by `shift` columns is the solution turned,
+    /// to round-off (1e-9 of the largest pressure: the two factorisations order the unknowns
+    /// differently), with the seam between the last column and the first inside the pressure
+    /// zone, next to a held cell and next to the cavitated zone in turn.
+    #[test]
+    fn the_solution_turns_with_the_film() {
+        let (g, f0, _) = wedge();
+        let n = g.n_theta;
+        for hold in [0, 3, 8, 15] {
+            let solve = |shift: usize| {
+                let mut f = FilmCoeffs::new(g.len());
+                for k in 0..g.n_z {
+                    for i in 0..n {
+                        let (c, c0) = (g.idx((i + shift) % n, k), g.idx(i, k));
+                        f.kx[c] = f0.kx[c0];
+                        f.kz[c] = f0.kz[c0];
+                        f.couette[c] = f0.couette[c0];
+                    }
+                }
+                let held: Vec<(usize, f64)> = (0..g.n_z)
+                    .map(|k| (g.idx((hold + shift) % n, k), 2e5))
+                    .collect();
+                let mut s = ReynoldsSolver::new(&g, &held).unwrap();
+                let (mut p, mut rhs) = (vec![1.0; g.len()], vec![0.0; g.len()]);
+                s.solve(&f, 10.0, &mut p, &mut rhs).unwrap();
+                p
+            };
+            let p0 = solve(0);
+            let p_max = p0.iter().cloned().fold(0.0, f64::max);
+            assert!(
+                p0.iter().filter(|&&v| v == 0.0).count() > 4,
+                "a cavitated zone"
+            );
+            for shift in [1, 5, 11] {
+                let p = solve(shift);
+                for k in 0..g.n_z {
+                    for i in 0..n {
+                        let (a, b) = (p[g.idx((i + shift) % n, k)], p0[g.idx(i, k)]);
+                        assert!(
+                            (a - b).abs() <= 1e-9 * p_max,
+                            "hold {hold}, shift {shift}, cell ({i}, {k}): {a} against {b}"
+                        );
+                    }
+                }
+            }
+        }
+    }
+
     /// The counters: solves, factorisations and back-substitutions, each counted as done.
     #[test]
     fn the_solver_counts_its_work() {
