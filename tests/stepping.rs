@@ -101,18 +101,18 @@ fn solver_statistics_of_a_short_run_are_pinned() {
     assert_eq!(
         stats,
         StepStats {
-            steps_accepted: 74,
-            steps_rejected: 8,
+            steps_accepted: 52,
+            steps_rejected: 4,
             steps_failed: 0,
             steps_forced: 0,
             kink_retries: 1,
-            reynolds_solves: 391,
-            coupling_passes: 382,
-            stiffness_updates: 15,
+            reynolds_solves: 270,
+            coupling_passes: 265,
+            stiffness_updates: 10,
             thermal_steps: 14,
-            thermal_rejected: 3,
-            thermal_solves: 34,
-            thermal_film_solves: 17,
+            thermal_rejected: 0,
+            thermal_solves: 28,
+            thermal_film_solves: 14,
         }
     );
 }
@@ -279,17 +279,21 @@ fn heat_up(duration: f64, step: f64) -> (Vec<Row>, StepStats) {
 /// step's end changed them by the whole step's change at once, the journal had to follow a
 /// jump to its new equilibrium, and the steps after every heat step fell back to ~10 µs.
 /// Measured on this run (10 s of heat-up, 2.85 K, at 1000 rpm in 1 s communication steps):
-/// 728 / 501 journal steps accepted / rejected without the extrapolation (switched off by
-/// hand), 231 / 5 with it; the bound of 500 steps in all sits between the two. Accuracy: the
-/// same run in 0.1 s communication steps (every heat step ends on one, so ten times more
-/// ends) agrees at every whole second to within 8 solver.atol (8e-9 m, 2e-4 of the clearance;
-/// measured 2.1e-9 m with the extrapolation, 1.8e-8 m without it) and 0.01 K, 5
+/// 708 / 522 journal steps accepted / rejected without the extrapolation (switched off by
+/// hand), 186 / 8 with it; the bound of 500 steps in all sits between the two.
+/// And a heat step cut short by a communication point keeps its proposal instead of growing
+/// from its own small error: growing made the first heat step of every communication step
+/// fail (7 rejected heat steps here, measured with the growth; 0 without it; bound 2).
+/// Accuracy: the same run in 0.1 s communication steps (every heat step ends on one, so ten
+/// times more ends) agrees at every whole second to within 8 solver.atol (8e-9 m, 2e-4 of the
+/// clearance; measured 1.7e-9 m, and 1.8e-8 m without the extrapolation) and 0.01 K, 5
 /// solver.thermal_atol, 0.35 % of the rise (measured 5.1e-3 K, 2.0e-3 K without it).
 #[test]
 fn heat_model_fields_are_extrapolated_between_heat_steps() {
     let (rows, stats) = heat_up(10.0, 1.0);
     let steps = stats.steps_accepted + stats.steps_rejected;
     assert!(steps <= 500, "{stats:?}");
+    assert!(stats.thermal_rejected <= 2, "{stats:?}");
     let (fine, _) = heat_up(10.0, 0.1);
     let p = grid(36, 8);
     let (mut dx, mut dt) = (0.0f64, 0.0f64);
@@ -302,6 +306,7 @@ fn heat_model_fields_are_extrapolated_between_heat_steps() {
         dx = dx.max((a.journal_x - b.journal_x).hypot(a.journal_y - b.journal_y));
         dt = dt.max((a.max_temperature - b.max_temperature).abs());
     }
+    eprintln!("1 s against 0.1 s communication steps: orbit {dx:e} m, peak temperature {dt:e} K");
     assert!(dx <= 8.0 * p.atol, "orbit differs by {dx:e} m");
     assert!(
         dt <= 5.0 * p.thermal_atol,

@@ -23,9 +23,11 @@
 //!
 //! Step-size rule of the error-controlled journal steps: h_new = h·min(4, max(0.2,
 //! 0.9·err^(−1/2))) (the estimate is that of a first-order solution: local error ∝ h²), no
-//! growth in the step after a rejection, at most `solver.max_internal_step`; a step cut short by
-//! a synchronisation point keeps its proposal. The heat model's step follows the same rule with
-//! its own estimate. In steady conditions the estimates vanish and the steps grow geometrically
+//! growth in the step after a rejection, at most `solver.max_internal_step`; a journal step cut
+//! short by a synchronisation point keeps its proposal (or more, if its own estimate allows), a
+//! heat step cut short by the communication point keeps its proposal or less (the small error
+//! of a short heat step says little about a longer one). The heat model's step follows the
+//! same rule with its own estimate. In steady conditions the estimates vanish and the steps grow geometrically
 //! up to `solver.max_internal_step`, so a long communication step costs what the physics needs.
 //!
 //! Work saved per step (docs/model.md §10): the lagged stiffness is refreshed from the
@@ -522,8 +524,13 @@ fn step_adaptive(
                 stats.thermal_steps += 1;
                 if p.thermal_adaptive {
                     let h_new = (h * step_factor(err)).min(p.max_internal_step);
+                    // A step cut short by the communication point keeps the proposal, or less
+                    // if its own estimate asks for less: the small error of a short step says
+                    // little about a longer one (the rate it leaves is that of a short step),
+                    // and growing from it (up to 4x) made the next communication step's first
+                    // heat step fail, every time, in a heat-up at 1 s communication steps.
                     trial.h_heat_next = if last && h < proposed {
-                        h_new.max(proposed)
+                        h_new.min(proposed)
                     } else {
                         h_new
                     };
