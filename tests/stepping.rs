@@ -316,3 +316,29 @@ fn heat_model_fields_are_extrapolated_between_heat_steps() {
     let rise = rows.last().unwrap().outputs.max_temperature - rows[0].outputs.max_temperature;
     assert!((2.5..3.2).contains(&rise), "heat-up of {rise} K");
 }
+
+/// The statistics of the last step and their running total: after three communication steps of
+/// the start-up (36 x 8) the total is the sum of the three steps' own statistics, each of which
+/// did work.
+#[test]
+fn step_statistics_add_up_to_the_total() {
+    let mut m = Model::new(grid(36, 8)).unwrap();
+    m.initialize(0.0, LOAD).unwrap();
+    let mut sum = StepStats::default();
+    for s in 0..3 {
+        let t = s as f64 * 1e-3;
+        let inputs = StepInputs {
+            speed: omega_max() * t / 0.1,
+            speed_rate: omega_max() / 0.1,
+            load: LOAD,
+        };
+        m.step(1e-3, &inputs).unwrap();
+        let last = *m.step_stats();
+        assert!(
+            last.steps_accepted > 0 && last.reynolds_solves > 0,
+            "{last:?}"
+        );
+        sum += last;
+    }
+    assert_eq!(*m.total_stats(), sum);
+}

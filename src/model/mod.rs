@@ -230,13 +230,9 @@ impl Model {
     pub fn step_stats(&self) -> &StepStats {
         &self.last_stats
     }
-    /// Solver statistics summed over every [`Model::step`] since construction or the last reset.
+    /// Solver statistics summed over every [`Model::step`] since construction.
     pub fn total_stats(&self) -> &StepStats {
         &self.total_stats
-    }
-    pub fn reset_stats(&mut self) {
-        self.last_stats = StepStats::default();
-        self.total_stats = StepStats::default();
     }
 
     pub fn params(&self) -> &Params {
