@@ -4,6 +4,8 @@ use journal_bearing::contact::{f52, ContactLaw, GreenwoodTripp};
 use journal_bearing::driver::{self, History};
 use journal_bearing::model::{Model, INITIAL_SPEED};
 use journal_bearing::params::Params;
+#[path = "common/startup.rs"]
+mod startup;
 use journal_bearing::roughness::{contact_factor, phi_x, phi_z, shear_factor};
 
 /// A reference table of `tests/data/` (source named in its header) without its `#` comment lines.
@@ -439,17 +441,8 @@ fn a_long_communication_step_ends_the_ramp_where_it_ends() {
         let mut p = rigid_isothermal();
         (p.n_theta, p.n_z) = (36, 8);
         let mut m = Model::new(p).unwrap();
-        m.initialize(0.0, 1000.0).unwrap();
-        let speed = History::ramp(1000.0 * std::f64::consts::PI / 30.0, 0.1);
-        driver::run(
-            &mut m,
-            &speed,
-            &History::constant(1000.0),
-            0.5,
-            step,
-            |_| {},
-        )
-        .unwrap()
+        m.initialize(0.0, startup::LOAD).unwrap();
+        startup::run_on(&mut m, 0.5, step)
     };
     let long = run(0.25);
     let short = run(0.05);

@@ -1,28 +1,20 @@
 //! Field profiles of a running model: the resampled grid fields, consistent with the scalar
 //! outputs, and the same through the FMU's variables. Coarse grid (36 × 8), a few ms.
-use journal_bearing::driver::{self, History};
 use journal_bearing::model::Model;
 use journal_bearing::params::Params;
 use journal_bearing::profiles::{self, Field, Profiles, FIELDS, N_THETA, N_Z};
 use journal_bearing::roughness::Surfaces;
 use journal_bearing::thermal::BoreInterface;
+#[path = "common/startup.rs"]
+mod startup;
 
 fn coarse_model_after(t_end: f64) -> Model {
     let mut p = Params::default();
     p.n_theta = 36;
     p.n_z = 8;
     let mut m = Model::new(p).unwrap();
-    m.initialize(0.0, 1000.0).unwrap();
-    let speed = History::ramp(1000.0 * std::f64::consts::PI / 30.0, 0.1);
-    driver::run(
-        &mut m,
-        &speed,
-        &History::constant(1000.0),
-        t_end,
-        1e-3,
-        |_| {},
-    )
-    .unwrap();
+    m.initialize(0.0, startup::LOAD).unwrap();
+    startup::run_on(&mut m, t_end, 1e-3);
     m
 }
 
@@ -153,16 +145,7 @@ fn profiles_of_a_restored_state_are_those_of_its_time() {
     let s1 = m.state().clone();
     let mut p1 = Profiles::default();
     profiles::from_model(&m, &mut p1);
-    let speed = History::ramp(1000.0 * std::f64::consts::PI / 30.0, 0.1);
-    driver::run(
-        &mut m,
-        &speed,
-        &History::constant(1000.0),
-        0.004,
-        1e-3,
-        |_| {},
-    )
-    .unwrap();
+    startup::run_on(&mut m, 0.004, 1e-3);
     let mut p2 = Profiles::default();
     profiles::from_model(&m, &mut p2);
     assert_ne!(p1, p2);
