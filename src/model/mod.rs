@@ -254,9 +254,6 @@ impl Model {
     pub fn pressure(&self) -> &[f64] {
         &self.state.p
     }
-    pub fn contact_pressure(&self) -> &[f64] {
-        &self.ws.solver.film.pc
-    }
     /// Numeric factorisations and back-substitutions of the Reynolds solver since the model was
     /// built (solver statistics).
     pub fn reynolds_counts(&self) -> (u64, u64) {
