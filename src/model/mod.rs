@@ -250,7 +250,7 @@ impl Model {
     pub fn state(&self) -> &State {
         &self.state
     }
-    /// Fluid pressure [Pa] and contact pressure [Pa] per cell of the last solve.
+    /// Fluid pressure [Pa] per cell of the last solve.
     pub fn pressure(&self) -> &[f64] {
         &self.state.p
     }
