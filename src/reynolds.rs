@@ -1019,6 +1019,37 @@ mod tests {
         }
     }
 
+    /// The active-set iteration one step at a time (`solve_step`, for an outer Newton
+    /// iteration) ends on the solution of `solve`, bit for bit; the steps before it leave the
+    /// balance on the set before the change, not cleaned (the first, unconstrained, is negative
+    /// in the diverging film).
+    #[test]
+    fn solve_step_by_step_ends_on_the_solution() {
+        let (g, f, mut s) = wedge();
+        let n = g.len();
+        let (mut p_ref, mut rhs) = (vec![1.0; n], vec![0.0; n]);
+        s.solve(&f, 10.0, &mut p_ref, &mut rhs).unwrap();
+        let mut p = vec![1.0; n];
+        let mut steps = 0;
+        loop {
+            let changes = s
+                .solve_step(&f, 10.0, &mut p, &mut rhs, steps == 0)
+                .unwrap();
+            steps += 1;
+            if changes == 0 {
+                break;
+            }
+            if steps == 1 {
+                // From p > 0 everywhere the first step is the unconstrained balance.
+                assert!(p.iter().any(|&v| v < 0.0), "the first step is not cleaned");
+            }
+            assert!(steps < 50);
+        }
+        assert!(steps >= 2, "{steps} steps");
+        assert_eq!(p, p_ref);
+        assert!(p.iter().all(|&v| v >= 0.0));
+    }
+
     /// The counters: solves, factorisations and back-substitutions, each counted as done.
     #[test]
     fn the_solver_counts_its_work() {
