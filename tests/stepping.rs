@@ -319,7 +319,7 @@ fn heat_model_fields_are_extrapolated_between_heat_steps() {
 
 /// The statistics of the last step and their running total: after three communication steps of
 /// the start-up (36 x 8) the total is the sum of the three steps' own statistics, each of which
-/// did work.
+/// did work; the Reynolds solver's counters agree with them.
 #[test]
 fn step_statistics_add_up_to_the_total() {
     let mut m = Model::new(grid(36, 8)).unwrap();
@@ -341,4 +341,15 @@ fn step_statistics_add_up_to_the_total() {
         sum += last;
     }
     assert_eq!(*m.total_stats(), sum);
+    // The Reynolds solver's own counters since the model was built (its initial equilibrium
+    // included): every solve factorises once at least, and every factorisation is used.
+    let (factorizations, back_substitutions) = m.reynolds_counts();
+    assert!(
+        factorizations >= sum.reynolds_solves,
+        "{factorizations} factorisations"
+    );
+    assert!(
+        back_substitutions >= factorizations,
+        "{back_substitutions} back-substitutions"
+    );
 }
