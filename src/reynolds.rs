@@ -1050,6 +1050,48 @@ mod tests {
         assert!(p.iter().all(|&v| v >= 0.0));
     }
 
+    /// The pressure response to a right-hand-side perturbation is zero in the cavitated and
+    /// held cells (they keep their pressure) and, elsewhere, solves the balance of the free
+    /// cells: checked against the difference of two solves whose squeeze source differs by
+    /// the perturbation (the cavitation set unchanged by it), to 1e-8 of the largest response
+    /// (the difference of two solves 1e-9 apart keeps about 7 of 16 digits; measured 3.2e-10).
+    #[test]
+    fn the_perturbation_response_is_that_of_the_free_cells() {
+        let (g, f, _) = wedge();
+        let n = g.len();
+        let held: Vec<(usize, f64)> = (0..g.n_z).map(|k| (g.idx(2, k), 1e5)).collect();
+        let mut s = ReynoldsSolver::new(&g, &held).unwrap();
+        let (mut p0, mut rhs) = (vec![1.0; n], vec![0.0; n]);
+        s.solve(&f, 10.0, &mut p0, &mut rhs).unwrap();
+        let active: Vec<bool> = (0..n).map(|c| p0[c] == 0.0 && !s.is_held(c)).collect();
+        assert!(active.iter().any(|&a| a) && active.iter().any(|&a| !a));
+        let mut r = vec![1.0; n];
+        s.solve_perturbation(&mut r);
+        // A squeeze source of eps per unit area in every cell adds −area·eps to each cell's
+        // right-hand side: the response to r = −area·eps everywhere on the free cells.
+        let eps = 1e-9;
+        let mut f2 = f.clone();
+        f2.squeeze.iter_mut().for_each(|q| *q += eps);
+        let mut p1 = p0.clone();
+        s.solve(&f2, 10.0, &mut p1, &mut rhs).unwrap();
+        let r_max = r.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let mut worst = 0.0f64;
+        for c in 0..n {
+            if active[c] || s.is_held(c) {
+                assert_eq!(r[c], 0.0, "cell {c} keeps its pressure");
+            } else {
+                let fd = (p1[c] - p0[c]) / (-g.area() * eps);
+                worst = worst.max((r[c] - fd).abs() / r_max);
+                assert!(
+                    (r[c] - fd).abs() <= 1e-8 * r_max,
+                    "cell {c}: {} against {fd}",
+                    r[c]
+                );
+            }
+        }
+        eprintln!("perturbation against the difference of two solves: {worst:e} of the largest");
+    }
+
     /// The counters: solves, factorisations and back-substitutions, each counted as done.
     #[test]
     fn the_solver_counts_its_work() {

@@ -343,6 +343,14 @@ fn step_statistics_add_up_to_the_total() {
     assert_eq!(*m.total_stats(), sum);
     // The Reynolds solver's own counters since the model was built (its initial equilibrium
     // included): every solve factorises once at least, and every factorisation is used.
+    // The film of the last solve, cell by cell as the state gives it.
+    assert_eq!(m.film().len(), m.grid().len());
+    for c in 0..m.grid().len() {
+        assert!(
+            (m.film()[c] - m.film_of_state(c).h).abs() < 1e-12,
+            "cell {c}"
+        );
+    }
     let (factorizations, back_substitutions) = m.reynolds_counts();
     assert!(
         factorizations >= sum.reynolds_solves,
