@@ -303,15 +303,25 @@ fn heat_model_fields_are_extrapolated_between_heat_steps() {
             .find(|f| (f.time - r.time).abs() < 1e-9)
             .expect("the fine run has every whole second");
         let (a, b) = (&r.outputs, &f.outputs);
-        dx = dx.max((a.journal_x - b.journal_x).hypot(a.journal_y - b.journal_y));
-        dt = dt.max((a.max_temperature - b.max_temperature).abs());
+        let (ex, et) = (
+            (a.journal_x - b.journal_x).hypot(a.journal_y - b.journal_y),
+            (a.max_temperature - b.max_temperature).abs(),
+        );
+        // Compared point by point: a fold of f64::max would skip a NaN.
+        assert!(
+            ex <= 8.0 * p.atol,
+            "t = {}: orbit differs by {ex:e} m",
+            r.time
+        );
+        assert!(
+            et <= 5.0 * p.thermal_atol,
+            "t = {}: T_max differs by {et:e} K",
+            r.time
+        );
+        dx = dx.max(ex);
+        dt = dt.max(et);
     }
     eprintln!("1 s against 0.1 s communication steps: orbit {dx:e} m, peak temperature {dt:e} K");
-    assert!(dx <= 8.0 * p.atol, "orbit differs by {dx:e} m");
-    assert!(
-        dt <= 5.0 * p.thermal_atol,
-        "peak temperature differs by {dt:e} K"
-    );
     // The run heats up as measured (2.85 K), so that there is something to extrapolate.
     let rise = rows.last().unwrap().outputs.max_temperature - rows[0].outputs.max_temperature;
     assert!((2.5..3.2).contains(&rise), "heat-up of {rise} K");

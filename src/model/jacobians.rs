@@ -577,16 +577,17 @@ mod tests {
         film.reynolds
             .perturbation_rhs(&film.coeffs, &ws.jac.dcoef, u, &st.p, &dh, &mut direct);
         film.reynolds.linearized_rhs(&dh, &mut lin);
+        // Every entry finite and compared on its own (a fold of f64::max would skip a NaN,
+        // and an infinite scale would excuse an infinite error).
+        assert!(direct.iter().all(|v| v.is_finite()), "direct: not finite");
         let scale = direct.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-        let err = direct
-            .iter()
-            .zip(&lin)
-            .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
         assert!(scale > 0.0);
-        assert!(
-            err <= 1e-12 * scale,
-            "linearised vs direct: {err:e} of {scale:e}"
-        );
+        for (c, (a, b)) in direct.iter().zip(&lin).enumerate() {
+            assert!(
+                (a - b).abs() <= 1e-12 * scale,
+                "cell {c}: linearised {b:e} vs direct {a:e} of {scale:e}"
+            );
+        }
     }
 
     #[test]
