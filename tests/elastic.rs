@@ -221,7 +221,9 @@ fn influence_coefficients_are_reciprocal() {
         let mut worst = 0.0f64;
         for a in 0..n {
             for b in 0..a {
-                worst = worst.max((sh.influence(a, b) - sh.influence(b, a)).abs());
+                let d = (sh.influence(a, b) - sh.influence(b, a)).abs();
+                assert!(d.is_finite(), "G({a}, {b}) not finite");
+                worst = worst.max(d);
             }
         }
         assert!(

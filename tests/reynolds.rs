@@ -255,6 +255,8 @@ fn fv_imbalance(
     p: &[f64],
     face: impl Fn(usize, usize) -> f64,
 ) -> f64 {
+    // The largest imbalance below is a fold of f64::max, which would skip a NaN.
+    assert!(p.iter().all(|v| v.is_finite()), "pressure not finite");
     let hm = |a: f64, b: f64| 2.0 * a * b / (a + b);
     let (dx, dz) = (g.dx(), g.dz);
     let mut worst: f64 = 0.0;

@@ -152,6 +152,11 @@ fn shell_flux_step_matches_slab_series_solution() {
         }
         let t = step as f64 * dt;
         let nl = p.n_r_shell;
+        // The largest error below is a fold of f64::max, which would skip a NaN.
+        assert!(
+            s.shell.iter().all(|v| v.is_finite()),
+            "shell field not finite"
+        );
         let mut err: f64 = 0.0;
         for layer in 0..nl {
             let x = (layer as f64 + 0.5) * l / nl as f64;
