@@ -490,3 +490,52 @@ fn a_contact_law_needs_rough_surfaces() {
         .expect("smooth surfaces refused");
     assert!(e.to_string().contains("model.roughness = true"), "{e}");
 }
+
+/// The steady operating point at a given eccentricity ratio takes [0, 1) with smooth surfaces
+/// and [0, 1.5) with rough ones (the asperities carry the journal beyond the clearance), and
+/// refuses anything else, NaN and infinity included, with the range in its message.
+#[test]
+fn steady_eccentricity_is_checked_against_the_surfaces() {
+    let omega = 1000.0 * std::f64::consts::PI / 30.0;
+    for rough in [false, true] {
+        let mut p = rigid_isothermal();
+        (p.n_theta, p.n_z, p.roughness_on) = (36, 8, rough);
+        let mut m = Model::new(p).unwrap();
+        for eps in [0.0, 0.5, 0.99] {
+            assert!(
+                m.steady_at_eccentricity(eps, omega).is_ok(),
+                "{rough} {eps}"
+            );
+        }
+        for eps in [1.2, 1.49] {
+            assert_eq!(
+                m.steady_at_eccentricity(eps, omega).is_ok(),
+                rough,
+                "{rough} {eps}"
+            );
+        }
+        for eps in [-0.1, 1.5, f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            let e = m.steady_at_eccentricity(eps, omega).err();
+            let e = e.unwrap_or_else(|| panic!("{rough} {eps} taken"));
+            assert!(e.to_string().contains("[0, 1.5) (rough)"), "{e}");
+        }
+    }
+}
+
+/// `Model::check_state` (what a restored FMU state must pass) takes the model's own state and
+/// refuses one of another size or with a value that is not finite.
+#[test]
+fn check_state_takes_its_own_and_refuses_broken_states() {
+    let mut p = rigid_isothermal();
+    (p.n_theta, p.n_z) = (36, 8);
+    let mut m = Model::new(p.clone()).unwrap();
+    m.initialize(0.0, 1000.0).unwrap();
+    assert!(Model::check_state(&p, m.state()).is_ok());
+    let mut s = m.state().clone();
+    s.p.pop();
+    assert!(Model::check_state(&p, &s).is_err());
+    let mut s = m.state().clone();
+    s.pos[0] = f64::NAN;
+    let e = Model::check_state(&p, &s).err().expect("NaN refused");
+    assert!(e.to_string().contains("state refused"), "{e}");
+}
