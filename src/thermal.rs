@@ -1321,6 +1321,35 @@ impl ThermalModel {
 mod tests {
     use super::*;
 
+    /// The bore-surface temperature closes its own balance: what the shell's half-cell and the
+    /// film's half-layer carry away from the interface equals the contact heat deposited there,
+    /// G_s (T_b − T_s) + G_f (T_b − T_f) = q_c A, with and without contact heat (to 1e-9 of the
+    /// terms: round-off of a weighted mean); it lies between the two temperatures without it.
+    #[test]
+    fn bore_temperature_closes_its_balance() {
+        let (p, g, m) = model();
+        let b = BoreInterface::new(&p, &g);
+        let mut s = m.initial_state();
+        s.shell.iter_mut().for_each(|t| *t = 320.0);
+        s.film.iter_mut().for_each(|t| *t = 330.0);
+        let c = 5;
+        let t_f = s.film[c + g.len() * (p.n_film - 1)];
+        for (h, q) in [(5e-6, 0.0), (5e-6, 2e5), (1e-7, 2e5), (2e-5, 7e4)] {
+            let t_b = b.temperature(&s, c, h, q);
+            let g_f = 2.0 * b.k_a_nf / h;
+            let out = b.g_s * (t_b - s.shell[c]) + g_f * (t_b - t_f);
+            let scale = b.g_s * 320.0 + g_f * 330.0;
+            assert!(
+                (out - q * b.area).abs() <= 1e-9 * scale,
+                "h {h}, q {q}: {out} W against {} W",
+                q * b.area
+            );
+            if q == 0.0 {
+                assert!(t_b > 320.0 && t_b < 330.0, "{t_b}");
+            }
+        }
+    }
+
     fn model() -> (Params, Grid, ThermalModel) {
         let mut p = Params::default();
         p.n_theta = 16;

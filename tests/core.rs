@@ -500,12 +500,25 @@ fn steady_eccentricity_is_checked_against_the_surfaces() {
     for rough in [false, true] {
         let mut p = rigid_isothermal();
         (p.n_theta, p.n_z, p.roughness_on) = (36, 8, rough);
+        let c = p.clearance;
         let mut m = Model::new(p).unwrap();
         for eps in [0.0, 0.5, 0.99] {
             assert!(
                 m.steady_at_eccentricity(eps, omega).is_ok(),
                 "{rough} {eps}"
             );
+            // The journal sits at that eccentricity on the load line (straight down).
+            let o = m.outputs();
+            assert!(
+                (o.eccentricity_ratio - eps).abs() < 1e-12,
+                "{rough} {eps}: {o:?}"
+            );
+            assert!(o.journal_x.abs() < 1e-12 * c && (o.journal_y + eps * c).abs() < 1e-12 * c);
+        }
+        // The speed is checked too: 1e5 rad/s is the largest taken.
+        assert!(m.steady_at_eccentricity(0.5, 1e5).is_ok());
+        for w in [1e5 * (1.0 + 1e-12), -1.0, f64::NAN] {
+            assert!(m.steady_at_eccentricity(0.5, w).is_err(), "speed {w}");
         }
         for eps in [1.2, 1.49] {
             assert_eq!(
