@@ -1331,7 +1331,11 @@ mod tests {
         let b = BoreInterface::new(&p, &g);
         let mut s = m.initial_state();
         s.shell.iter_mut().for_each(|t| *t = 320.0);
-        s.film.iter_mut().for_each(|t| *t = 330.0);
+        // The film's layers at different temperatures: the bore side is the last layer.
+        let n = g.len();
+        for (i, t) in s.film.iter_mut().enumerate() {
+            *t = 330.0 + (i / n) as f64;
+        }
         let c = 5;
         let t_f = s.film[c + g.len() * (p.n_film - 1)];
         for (h, q) in [(5e-6, 0.0), (5e-6, 2e5), (1e-7, 2e5), (2e-5, 7e4)] {
@@ -1345,9 +1349,22 @@ mod tests {
                 q * b.area
             );
             if q == 0.0 {
-                assert!(t_b > 320.0 && t_b < 330.0, "{t_b}");
+                assert!(t_b > 320.0 && t_b < t_f, "{t_b}");
             }
         }
+    }
+
+    /// The energy balance's residual is generated − convected − oil − stored.
+    #[test]
+    fn energy_balance_residual_is_what_is_left() {
+        let b = EnergyBalance {
+            generated: 10.0,
+            convected: 3.0,
+            oil: 2.0,
+            stored: 4.5,
+            ..EnergyBalance::default()
+        };
+        assert_eq!(b.residual(), 0.5);
     }
 
     fn model() -> (Params, Grid, ThermalModel) {

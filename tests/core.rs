@@ -552,3 +552,27 @@ fn check_state_takes_its_own_and_refuses_broken_states() {
     let e = Model::check_state(&p, &s).err().expect("NaN refused");
     assert!(e.to_string().contains("state refused"), "{e}");
 }
+
+/// A negative or non-finite load is refused where the model takes one (its initial
+/// equilibrium and every step), naming the load.
+#[test]
+fn a_bad_load_is_refused() {
+    let mut p = rigid_isothermal();
+    (p.n_theta, p.n_z) = (36, 8);
+    let mut m = Model::new(p).unwrap();
+    for w in [-1.0, f64::NAN, f64::INFINITY] {
+        let e = m.initialize(0.0, w).err().expect("refused");
+        assert!(e.to_string().contains("external load"), "{e}");
+    }
+    m.initialize(0.0, 1000.0).unwrap();
+    let inputs = |load| journal_bearing::model::StepInputs {
+        speed: 10.0,
+        speed_rate: 0.0,
+        load,
+    };
+    for w in [-1.0, f64::NAN] {
+        let e = m.step(1e-3, &inputs(w)).err().expect("refused");
+        assert!(e.to_string().contains("external load"), "{e}");
+    }
+    assert!(m.step(1e-3, &inputs(0.0)).is_ok());
+}
