@@ -575,4 +575,16 @@ fn a_bad_load_is_refused() {
         assert!(e.to_string().contains("external load"), "{e}");
     }
     assert!(m.step(1e-3, &inputs(0.0)).is_ok());
+    // A load the bearing cannot carry at all is a limit, not a solver failure (tests/limits.rs
+    // for the capacity itself).
+    let e = m.step(1e-3, &inputs(1e12)).err().expect("refused");
+    assert!(
+        matches!(
+            e,
+            journal_bearing::model::ModelError::Limit(
+                journal_bearing::model::Limit::LoadBeyondCapacity { .. }
+            )
+        ),
+        "{e}"
+    );
 }
