@@ -503,10 +503,9 @@ fn steady_eccentricity_is_checked_against_the_surfaces() {
         let c = p.clearance;
         let mut m = Model::new(p).unwrap();
         for eps in [0.0, 0.5, 0.99] {
-            assert!(
-                m.steady_at_eccentricity(eps, omega).is_ok(),
-                "{rough} {eps}"
-            );
+            let f = m.steady_at_eccentricity(eps, omega).unwrap();
+            // One active-set iteration at least, counted (the CLI and the FMU log report it).
+            assert!(f.lcp_iterations >= 1, "{rough} {eps}: {f:?}");
             // The journal sits at that eccentricity on the load line (straight down).
             let o = m.outputs();
             assert!(
