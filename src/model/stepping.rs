@@ -180,7 +180,6 @@ fn advance_fixed(
     let load = inputs.load;
     let t0 = st.time;
     let omega0 = speed_at(inputs, t_comm, t0);
-    st.advance_fields(t0);
     let (f0, reused) = start_forces(core, ws, st, omega0, stats)?;
     let y0: Y = [st.pos[0], st.pos[1], st.vel[0], st.vel[1]];
     let y1 = match core.params.integrator {
