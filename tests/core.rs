@@ -514,6 +514,15 @@ fn steady_eccentricity_is_checked_against_the_surfaces() {
             );
             assert!(o.journal_x.abs() < 1e-12 * c && (o.journal_y + eps * c).abs() < 1e-12 * c);
         }
+        // Along another load line as well (30° below +x).
+        let mut q = rigid_isothermal();
+        (q.n_theta, q.n_z, q.roughness_on) = (36, 8, rough);
+        q.load_angle = -std::f64::consts::FRAC_PI_6;
+        let mut m2 = Model::new(q).unwrap();
+        m2.steady_at_eccentricity(0.5, omega).unwrap();
+        let o = m2.outputs();
+        let (ex, ey) = (0.5 * c * 0.75f64.sqrt(), -0.25 * c);
+        assert!((o.journal_x - ex).abs() < 1e-12 * c && (o.journal_y - ey).abs() < 1e-12 * c);
         // The speed is checked too: 1e5 rad/s is the largest taken.
         assert!(m.steady_at_eccentricity(0.5, 1e5).is_ok());
         for w in [1e5 * (1.0 + 1e-12), -1.0, f64::NAN] {
