@@ -76,8 +76,6 @@ pub(crate) struct CouplingWork {
     dcoef: FilmCoeffs,
     dpc: Vec<f64>,
     gmres: Gmres,
-    /// Krylov operator applications of the last solve (statistics).
-    pub krylov_iterations: u32,
     /// Warm starts at entry, restored when a solve fails.
     entry_p: Vec<f64>,
     entry_delta: Vec<f64>,
@@ -98,7 +96,6 @@ impl CouplingWork {
             dcoef: FilmCoeffs::new(n),
             dpc: vec![0.0; n],
             gmres: Gmres::new(n, NEWTON_RESTART),
-            krylov_iterations: 0,
             entry_p: vec![0.0; n],
             entry_delta: vec![0.0; n],
         }
@@ -162,7 +159,6 @@ impl FilmSolver {
         let (film, cw) = (&mut self.film, &mut self.coupling);
         let mut lcp = 0u32;
         cw.anderson.reset();
-        cw.krylov_iterations = 0;
         let mut newton = cw.method != CouplingMethod::Anderson;
         let safeguard = cw.method == CouplingMethod::Newton;
         let mut r_prev = f64::INFINITY;
@@ -248,7 +244,9 @@ impl FilmSolver {
                 step,
                 ..
             } = cw;
-            let info = gmres.solve(
+            // An inexact Newton step: whether or not GMRES met its forcing term, the outer
+            // iteration judges the step (eq. 27, the residual safeguard).
+            gmres.solve(
                 |v, y| coupled_operator(film, shell, dpc, tmp, v, y),
                 |_| {},
                 resid,
@@ -256,7 +254,6 @@ impl FilmSolver {
                 NEWTON_FORCING,
                 NEWTON_KRYLOV_MAX,
             );
-            cw.krylov_iterations += info.iterations as u32;
             if safeguard {
                 // The pressure change the next pass would make, to first order: J Δ (one more
                 // back-substitution). Within the eq. 27 tolerance, this pass's pressure is
