@@ -7,26 +7,15 @@ use journal_bearing::params::{Integrator, Params};
 #[path = "common/reference.rs"]
 mod reference;
 use reference::reference;
-
-const LOAD: f64 = 1000.0;
-
-fn omega_max() -> f64 {
-    1000.0 * std::f64::consts::PI / 30.0
-}
+#[path = "common/startup.rs"]
+mod common_startup;
+use common_startup::{omega_max, run_on, LOAD};
 
 /// The Table 5 start-up (1 kN, 0 -> 1000 rpm in 0.1 s) for `duration` s, outputs every 1 ms.
 fn startup(p: Params, duration: f64) -> (Vec<Row>, StepStats) {
     let mut m = Model::new(p).unwrap();
     m.initialize(0.0, LOAD).unwrap();
-    let rows = driver::run(
-        &mut m,
-        &History::ramp(omega_max(), 0.1),
-        &History::constant(LOAD),
-        duration,
-        1e-3,
-        |_| {},
-    )
-    .unwrap();
+    let rows = run_on(&mut m, duration, 1e-3);
     (rows, *m.total_stats())
 }
 

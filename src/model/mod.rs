@@ -34,7 +34,7 @@ mod thermal_link;
 pub use error::{Failure, ModelError};
 pub use limits::Limit;
 pub use outputs::{OutputDef, Outputs, OUTPUTS};
-pub use state::{FieldRates, FilmForces, State, StepInputs, INITIAL_SPEED, JACOBIAN_REFRESH};
+pub use state::{FilmFields, FilmForces, State, StepInputs, INITIAL_SPEED, JACOBIAN_REFRESH};
 pub use stats::StepStats;
 
 use checks::{check_capacity, check_finite, check_load, check_speed};
@@ -163,7 +163,7 @@ impl Model {
             delta_tb: vec![0.0; n],
             delta_tj: vec![0.0; grid.n_z],
             eta: vec![viscosity(&params, params.oil_supply_temperature); n],
-            field_rates: FieldRates {
+            field_rates: FilmFields {
                 ln_eta: vec![0.0; n],
                 delta_tb: vec![0.0; n],
                 delta_tj: vec![0.0; grid.n_z],

@@ -96,18 +96,19 @@ pub struct State {
     /// solves see these fields moved on linearly in time (the viscosity in its logarithm), so
     /// that a heat step's end changes them only by what the extrapolation missed instead of
     /// the whole step's change. Zero rates at the initial equilibrium.
-    pub field_rates: FieldRates,
+    pub field_rates: FilmFields,
     pub fields_time: f64,
 }
 
-/// Rates of change of the heat model's fields in the film [1/s of ln η, m/s, m/s].
+/// The heat model's fields in the film — ln η and δ_T,B per cell, δ_T,J per axial cell — as
+/// values [ln Pa s, m, m] or as their rates of change [1/s, m/s, m/s] (`State::field_rates`).
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct FieldRates {
-    /// d ln η / dt per cell.
+pub struct FilmFields {
+    /// ln η (or its rate) per cell.
     pub ln_eta: Vec<f64>,
-    /// d δ_T,B / dt per cell.
+    /// δ_T,B (or its rate) per cell.
     pub delta_tb: Vec<f64>,
-    /// d δ_T,J / dt per axial cell.
+    /// δ_T,J (or its rate) per axial cell.
     pub delta_tj: Vec<f64>,
 }
 
@@ -386,7 +387,7 @@ impl State {
             },
             delta_prev: Vec::new(),
             h_prev: 0.0,
-            field_rates: FieldRates::default(),
+            field_rates: FilmFields::default(),
             fields_time: 0.0,
         }
     }

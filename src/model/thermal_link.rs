@@ -5,7 +5,7 @@
 
 use super::coupling::FilmSolver;
 use super::error::{failed, Failure, ModelError};
-use super::state::{FieldRates, State};
+use super::state::{FilmFields, State};
 use super::stats::StepStats;
 use super::Core;
 use crate::params::Params;
@@ -25,7 +25,7 @@ pub(crate) struct ThermalLink {
     iterate: ThermalState,
     /// The film's fields (ln η, δ_T,B, δ_T,J) as extrapolated to the end of the heat step,
     /// before its temperatures replace them: what the new field rates correct.
-    extrapolated: FieldRates,
+    extrapolated: FilmFields,
 }
 
 impl ThermalLink {
@@ -40,7 +40,7 @@ impl ThermalLink {
             dt_journal: vec![0.0; n_z],
             start,
             iterate,
-            extrapolated: FieldRates {
+            extrapolated: FilmFields {
                 ln_eta: vec![0.0; n],
                 delta_tb: vec![0.0; n],
                 delta_tj: vec![0.0; n_z],
