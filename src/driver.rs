@@ -225,3 +225,174 @@ pub fn write_csv(mut w: impl Write, rows: &[Row]) -> std::io::Result<()> {
     wr.flush()?;
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::params::Params;
+
+    /// Speed ramp 0.1 → 0.3 s from 2 to 6, held, then down to 0 at 0.6 s.
+    fn hill() -> History {
+        History(vec![(0.1, 2.0), (0.3, 6.0), (0.4, 6.0), (0.6, 0.0)])
+    }
+
+    #[test]
+    fn a_history_is_linear_between_its_knots_and_constant_beyond() {
+        let h = hill();
+        // Before the first knot: its value, no slope.
+        assert_eq!(h.at(0.05), (2.0, 0.0));
+        // On a knot: the slope of the segment starting there.
+        assert_eq!(h.at(0.1), (2.0, 20.0));
+        let (v, s) = h.at(0.2);
+        assert!(
+            (v - 4.0).abs() < 1e-12 && (s - 20.0).abs() < 1e-12,
+            "{v} {s}"
+        );
+        assert_eq!(h.at(0.3), (6.0, 0.0));
+        let (v, s) = h.at(0.5);
+        assert!(
+            (v - 3.0).abs() < 1e-12 && (s + 30.0).abs() < 1e-12,
+            "{v} {s}"
+        );
+        assert_eq!(h.at(0.6), (0.0, 0.0));
+        assert_eq!(h.at(9.0), (0.0, 0.0));
+    }
+
+    #[test]
+    fn knots_are_those_strictly_inside_the_interval() {
+        let h = hill();
+        assert_eq!(h.knots_in(0.1, 0.4).collect::<Vec<_>>(), vec![0.3]);
+        assert_eq!(h.knots_in(0.0, 1.0).count(), 4);
+        assert_eq!(h.knots_in(0.3, 0.4).count(), 0);
+    }
+
+    #[test]
+    fn a_ramp_of_no_length_is_a_constant() {
+        assert_eq!(History::ramp(5.0, 0.0), History::constant(5.0));
+        assert_eq!(
+            History::ramp(5.0, 0.5),
+            History(vec![(0.0, 0.0), (0.5, 5.0)])
+        );
+    }
+
+    /// A cheap model: 24 × 4 grid, rigid, isothermal, rough; at 100 rad/s under 1 kN.
+    fn model() -> Model {
+        let mut p = Params::default();
+        p.n_theta = 24;
+        p.n_z = 4;
+        p.elastic_on = false;
+        p.thermal_on = false;
+        let mut m = Model::new(p).unwrap();
+        m.initialize_at_speed(0.0, 1000.0, 100.0).unwrap();
+        m
+    }
+
+    fn times(rows: &[Row]) -> Vec<f64> {
+        rows.iter().map(|r| r.time).collect()
+    }
+
+    #[test]
+    fn a_bad_communication_step_is_refused_before_any_step() {
+        for dt in [0.0, -1e-3, f64::INFINITY, f64::NAN] {
+            let mut m = model();
+            let r = run(
+                &mut m,
+                &History::constant(100.0),
+                &History::constant(1e3),
+                0.01,
+                dt,
+                |_| {},
+            );
+            match r {
+                Err(ModelError::InvalidInput(msg)) => {
+                    assert!(msg.contains("communication step"), "{dt}: {msg}")
+                }
+                other => panic!("dt = {dt}: {other:?}"),
+            }
+            assert_eq!(m.time(), 0.0);
+        }
+    }
+
+    #[test]
+    fn a_run_goes_on_from_the_models_time() {
+        let mut m = model();
+        let (w, f) = (History::constant(100.0), History::constant(1e3));
+        run(&mut m, &w, &f, 0.01, 0.005, |_| {}).unwrap();
+        let rows = run(&mut m, &w, &f, 0.02, 0.005, |_| {}).unwrap();
+        let t = times(&rows);
+        assert_eq!(t.len(), 3, "{t:?}");
+        assert!(
+            (t[2] - 0.02).abs() < 1e-15 && (t[1] - 0.015).abs() < 1e-15,
+            "{t:?}"
+        );
+    }
+
+    /// Stops inside a communication step add a row there; one on the communication grid adds
+    /// none. A knot of the load history inside a step splits the model's step there and
+    /// records no row: the model's steps, and so the state at the step's end, are those of a
+    /// run stopped at the knot.
+    #[test]
+    fn stops_add_rows_and_load_knots_split_steps() {
+        let w = History::constant(100.0);
+        // Knots at 0 (start), 0.010 (on the grid) and 0.012 (inside the third step).
+        let load = History(vec![(0.0, 1000.0), (0.010, 1200.0), (0.012, 1500.0)]);
+        let mut a = model();
+        let ra = run(&mut a, &w, &load, 0.015, 0.005, |_| {}).unwrap();
+        let ta = times(&ra);
+        assert_eq!(ta.len(), 4, "{ta:?}");
+        let mut b = model();
+        let rb =
+            run_with_stops(&mut b, &w, &load, 0.015, 0.005, &[0.010, 0.012], |_, _| {}).unwrap();
+        let tb = times(&rb);
+        assert_eq!(tb.len(), 5, "{tb:?}");
+        assert!((tb[3] - 0.012).abs() < 1e-15, "{tb:?}");
+        for w in tb.windows(2) {
+            assert!(w[1] > w[0], "{tb:?}");
+        }
+        assert_eq!(ra.last().unwrap().outputs, rb.last().unwrap().outputs);
+        assert_eq!(a.state().pos, b.state().pos);
+        // The load did change: the run with the knots differs from one at constant load.
+        let mut c = model();
+        let rc = run(&mut c, &w, &History::constant(1000.0), 0.015, 0.005, |_| {}).unwrap();
+        assert_ne!(rc.last().unwrap().outputs, ra.last().unwrap().outputs);
+    }
+
+    fn row(time: f64, speed: f64, contact: f64, t_max: f64) -> Row {
+        let mut outputs = Outputs::default();
+        outputs.contact_force = contact;
+        outputs.max_temperature = t_max;
+        outputs.eccentricity_ratio = time;
+        Row {
+            time,
+            speed,
+            outputs,
+        }
+    }
+
+    #[test]
+    fn the_summary_takes_the_first_peak_and_lift_off_below_one_percent() {
+        let rows = [
+            row(0.0, 0.0, 900.0, 300.0),
+            row(0.1, 10.0, 10.0, 301.0),
+            row(0.2, 20.0, 9.0, 302.0),
+            row(0.3, 30.0, 0.0, 302.0),
+            row(0.4, 30.0, 0.0, 301.5),
+        ];
+        let s = summarize(&rows, &History::constant(1000.0), 1.5);
+        // Exactly 1 % of the load is not yet lift-off.
+        assert_eq!(s.lift_off_time_s, Some(0.2));
+        let rpm = s.lift_off_speed_rpm.unwrap();
+        assert!(
+            (rpm - 20.0 * 30.0 / std::f64::consts::PI).abs() < 1e-12,
+            "{rpm}"
+        );
+        assert_eq!(s.peak_contact_force_n, 900.0);
+        assert_eq!(
+            (s.peak_temperature_k, s.peak_temperature_time_s),
+            (302.0, 0.2)
+        );
+        assert_eq!(s.final_eccentricity_ratio, 0.4);
+        assert_eq!(s.steps, 4);
+        assert_eq!(s.wall_time_s, 1.5);
+    }
+}
