@@ -194,7 +194,13 @@ pub struct Gmres {
     g: Vec<f64>,
     w: Vec<f64>,
     z: Vec<f64>,
+    /// The probed iterate of [`Gmres::solve_probed`] and its small least-squares solution.
+    xt: Vec<f64>,
+    gy: Vec<f64>,
 }
+
+/// The look at the iterate of [`Gmres::solve_probed`]: true ends the solve with it.
+type Probe<'a, C> = &'a mut dyn FnMut(&mut C, &[f64]) -> bool;
 
 /// Outcome of a [`Gmres::solve`].
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -203,6 +209,8 @@ pub struct GmresInfo {
     pub iterations: usize,
     /// ‖b − A x‖ / ‖b‖ at exit (as estimated by the Arnoldi recurrence).
     pub rel_residual: f64,
+    /// The probe of [`Gmres::solve_probed`] accepted the iterate before `rtol` was met.
+    pub probe_accepted: bool,
 }
 
 impl Gmres {
@@ -219,6 +227,8 @@ impl Gmres {
             g: vec![0.0; m + 1],
             w: vec![0.0; n],
             z: vec![0.0; n],
+            xt: vec![0.0; n],
+            gy: vec![0.0; m + 1],
         }
     }
 
@@ -234,6 +244,60 @@ impl Gmres {
         rtol: f64,
         max_iterations: usize,
     ) -> GmresInfo {
+        self.solve_core(
+            &mut (),
+            |_, v, y| op(v, y),
+            |_, z| precond(z),
+            None,
+            b,
+            x,
+            rtol,
+            max_iterations,
+        )
+    }
+
+    /// As [`Gmres::solve`] without a preconditioner, the operator applied through the caller's
+    /// context `ctx`, and one look at the iterate on the way: the first time the residual is
+    /// at most `probe_rtol`·‖b‖ (and above `rtol`·‖b‖), `probe(ctx, x)` sees that iterate; if
+    /// it returns true, the solve ends there with it (`probe_accepted`). The look costs the
+    /// small least-squares solve and n·j multiply–adds, no operator application; the
+    /// iteration goes on in the same Krylov space otherwise. No allocation.
+    #[allow(clippy::too_many_arguments)]
+    pub fn solve_probed<C>(
+        &mut self,
+        ctx: &mut C,
+        op: impl FnMut(&mut C, &[f64], &mut [f64]),
+        mut probe: impl FnMut(&mut C, &[f64]) -> bool,
+        probe_rtol: f64,
+        b: &[f64],
+        x: &mut [f64],
+        rtol: f64,
+        max_iterations: usize,
+    ) -> GmresInfo {
+        self.solve_core(
+            ctx,
+            op,
+            |_, _| {},
+            Some((probe_rtol, &mut probe)),
+            b,
+            x,
+            rtol,
+            max_iterations,
+        )
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn solve_core<C>(
+        &mut self,
+        ctx: &mut C,
+        mut op: impl FnMut(&mut C, &[f64], &mut [f64]),
+        mut precond: impl FnMut(&mut C, &mut [f64]),
+        mut probe: Option<(f64, Probe<'_, C>)>,
+        b: &[f64],
+        x: &mut [f64],
+        rtol: f64,
+        max_iterations: usize,
+    ) -> GmresInfo {
         let n = self.n;
         assert!(b.len() == n && x.len() == n, "GMRES: vector lengths");
         x.iter_mut().for_each(|v| *v = 0.0);
@@ -242,6 +306,7 @@ impl Gmres {
             return GmresInfo {
                 iterations: 0,
                 rel_residual: if b_norm == 0.0 { 0.0 } else { f64::NAN },
+                probe_accepted: false,
             };
         }
         let m = self.m;
@@ -261,8 +326,8 @@ impl Gmres {
             for j in 0..m {
                 // w = A M⁻¹ v_j
                 self.z.copy_from_slice(&self.basis[j]);
-                precond(&mut self.z);
-                op(&self.z, &mut self.w);
+                precond(ctx, &mut self.z);
+                op(ctx, &self.z, &mut self.w);
                 its += 1;
                 // Modified Gram–Schmidt.
                 for i in 0..=j {
@@ -307,15 +372,39 @@ impl Gmres {
                 if res <= rtol * b_norm || its >= max_iterations || h_next == 0.0 {
                     break;
                 }
+                if let Some((probe_rtol, look)) = probe.as_mut() {
+                    if res <= *probe_rtol * b_norm {
+                        // The iterate x + M⁻¹ V y of the first j_done columns, y = H⁻¹ g
+                        // (the recurrence's g kept for the iteration to go on; `z` is free
+                        // until the next operator application).
+                        self.gy[..j_done].copy_from_slice(&self.g[..j_done]);
+                        back_substitute(&self.hess, m, j_done, &mut self.gy);
+                        self.z.iter_mut().for_each(|v| *v = 0.0);
+                        for l in 0..j_done {
+                            let y = self.gy[l];
+                            for (z, v) in self.z.iter_mut().zip(&self.basis[l]) {
+                                *z += y * v;
+                            }
+                        }
+                        precond(ctx, &mut self.z);
+                        for ((xt, x), z) in self.xt.iter_mut().zip(x.iter()).zip(&self.z) {
+                            *xt = x + z;
+                        }
+                        let accepted = look(ctx, &self.xt);
+                        probe = None;
+                        if accepted {
+                            x.copy_from_slice(&self.xt);
+                            return GmresInfo {
+                                iterations: its,
+                                rel_residual: res / b_norm,
+                                probe_accepted: true,
+                            };
+                        }
+                    }
+                }
             }
             // y = H⁻¹ g (upper triangular), x += M⁻¹ V y.
-            for i in (0..j_done).rev() {
-                let mut s = self.g[i];
-                for l in i + 1..j_done {
-                    s -= self.hess[l * (m + 1) + i] * self.g[l];
-                }
-                self.g[i] = s / self.hess[i * (m + 1) + i];
-            }
+            back_substitute(&self.hess, m, j_done, &mut self.g);
             self.z.iter_mut().for_each(|v| *v = 0.0);
             for l in 0..j_done {
                 let y = self.g[l];
@@ -323,7 +412,7 @@ impl Gmres {
                     *z += y * v;
                 }
             }
-            precond(&mut self.z);
+            precond(ctx, &mut self.z);
             for (x, z) in x.iter_mut().zip(&self.z) {
                 *x += z;
             }
@@ -331,10 +420,11 @@ impl Gmres {
                 return GmresInfo {
                     iterations: its,
                     rel_residual: res / b_norm,
+                    probe_accepted: false,
                 };
             }
             // Restart: w = b − A x.
-            op(x, &mut self.w);
+            op(ctx, x, &mut self.w);
             its += 1;
             for (w, b) in self.w.iter_mut().zip(b) {
                 *w = b - *w;
@@ -344,9 +434,22 @@ impl Gmres {
                 return GmresInfo {
                     iterations: its,
                     rel_residual: beta / b_norm,
+                    probe_accepted: false,
                 };
             }
         }
+    }
+}
+
+/// y = H⁻¹ g in place for the leading j × j upper triangle of the rotated Hessenberg matrix
+/// `hess` (column by column, m + 1 rows).
+fn back_substitute(hess: &[f64], m: usize, j: usize, g: &mut [f64]) {
+    for i in (0..j).rev() {
+        let mut s = g[i];
+        for l in i + 1..j {
+            s -= hess[l * (m + 1) + i] * g[l];
+        }
+        g[i] = s / hess[i * (m + 1) + i];
     }
 }
 
@@ -462,6 +565,102 @@ mod tests {
             info.iterations <= n && info.rel_residual < 1e-12,
             "{info:?}"
         );
+    }
+
+    /// `solve_probed`: the probe sees the iterate once, when the residual first reaches its
+    /// level; accepting ends the solve there with that iterate, refusing leaves the solve as
+    /// without a probe (the same iterations and, bit for bit, the same solution).
+    #[test]
+    fn gmres_probe_sees_the_iterate_once_and_may_end_the_solve() {
+        let n = 40;
+        let apply = |_: &mut (), v: &[f64], y: &mut [f64]| {
+            for i in 0..n {
+                let l = if i > 0 { v[i - 1] } else { 0.0 };
+                let r = if i + 1 < n { v[i + 1] } else { 0.0 };
+                y[i] = 3.0 * v[i] - 1.5 * l - 0.5 * r;
+            }
+        };
+        let x_true: Vec<f64> = (0..n).map(|i| (i as f64 * 0.7).cos()).collect();
+        let mut b = vec![0.0; n];
+        apply(&mut (), &x_true, &mut b);
+        let b_norm = norm(&b);
+        let mut g = Gmres::new(n, 8);
+        let mut plain = vec![0.0; n];
+        let reference = g.solve(
+            |v, y| apply(&mut (), v, y),
+            |_| {},
+            &b,
+            &mut plain,
+            1e-10,
+            1000,
+        );
+        // Refused: one look, at a residual ≤ 0.1 ‖b‖, and then the plain solve.
+        let mut looks = Vec::new();
+        let mut x = vec![0.0; n];
+        let info = g.solve_probed(
+            &mut (),
+            apply,
+            |_, xt| {
+                let mut r = vec![0.0; n];
+                apply(&mut (), xt, &mut r);
+                let res: f64 = r
+                    .iter()
+                    .zip(&b)
+                    .map(|(a, b)| (a - b) * (a - b))
+                    .sum::<f64>();
+                looks.push(res.sqrt() / b_norm);
+                false
+            },
+            0.1,
+            &b,
+            &mut x,
+            1e-10,
+            1000,
+        );
+        assert_eq!(looks.len(), 1, "{looks:?}");
+        assert!(
+            looks[0] <= 0.1 * (1.0 + 1e-9) && looks[0] > 1e-10,
+            "{looks:?}"
+        );
+        assert_eq!(info, reference);
+        assert!(!info.probe_accepted);
+        assert_eq!(x, plain);
+        // Accepted: the solve ends with the iterate seen, before the tolerance.
+        let mut seen = vec![0.0; n];
+        let info = g.solve_probed(
+            &mut (),
+            apply,
+            |_, xt| {
+                seen.copy_from_slice(xt);
+                true
+            },
+            0.1,
+            &b,
+            &mut x,
+            1e-10,
+            1000,
+        );
+        assert!(
+            info.probe_accepted && info.iterations < reference.iterations,
+            "{info:?}"
+        );
+        assert!(
+            info.rel_residual <= 0.1 && info.rel_residual > 1e-10,
+            "{info:?}"
+        );
+        assert_eq!(x, seen);
+        // A probe level below the tolerance never looks.
+        let info = g.solve_probed(
+            &mut (),
+            apply,
+            |_, _| panic!("looked"),
+            1e-12,
+            &b,
+            &mut x,
+            1e-10,
+            1000,
+        );
+        assert_eq!(info, reference);
     }
 
     #[test]

@@ -97,6 +97,7 @@ fn solver_statistics_of_a_short_run_are_pinned() {
             kink_retries: 1,
             reynolds_solves: 270,
             coupling_passes: 265,
+            back_substitutions: 2122,
             stiffness_updates: 10,
             thermal_steps: 14,
             thermal_rejected: 0,

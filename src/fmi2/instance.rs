@@ -616,7 +616,7 @@ impl Instance {
                         Cat::Solver,
                         &format!(
                             "{F}: reached t = {} s; internal steps {} accepted, {} rejected ({} retried at the squeeze film's kink), {} failed; \
-                             {} Reynolds solves, {} coupling passes, {} stiffness updates; \
+                             {} Reynolds solves, {} coupling passes, {} back-substitutions, {} stiffness updates; \
                              thermal steps {} accepted, {} rejected ({} heat solves, {} film re-solves); \
                              last solve: {} active-set and {} coupling iterations; \
                              eccentricity ratio {:.6}, contact force {:.6e} N",
@@ -627,6 +627,7 @@ impl Instance {
                             st.steps_failed,
                             st.reynolds_solves,
                             st.coupling_passes,
+                            st.back_substitutions,
                             st.stiffness_updates,
                             st.thermal_steps,
                             st.thermal_rejected,

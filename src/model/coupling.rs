@@ -39,6 +39,13 @@ const ANDERSON_BETA: f64 = 0.5;
 pub(crate) const NEWTON_FORCING: f64 = 1e-4;
 const NEWTON_RESTART: usize = 30;
 const NEWTON_KRYLOV_MAX: usize = 120;
+/// Relative residual at which a pass after the first looks at its Newton step's iterate, and
+/// the margin on the pressure change that iterate predicts: measured on the 72 × 12 Table 5
+/// start-up, the prediction of the iterate at 0.1 is within 0.84–1.15 of that of the solve
+/// to NEWTON_FORCING (2973 passes), so a margin of 1.25 accepts no pass the full solve would
+/// go on from.
+const PROBE_FORCING: f64 = 0.1;
+const PROBE_MARGIN: f64 = 1.25;
 /// Largest relative pressure change between passes (the eq. 27 measure) after which the
 /// Newton step keeps the coefficient derivatives of an earlier pass.
 const LAG_CHANGE: f64 = 1e-2;
@@ -76,6 +83,10 @@ pub(crate) struct CouplingWork {
     dcoef: FilmCoeffs,
     dpc: Vec<f64>,
     gmres: Gmres,
+    /// Whether a pass after the first may end its Newton step's solve early on the pressure
+    /// change predicted on the way (see [`PROBE_FORCING`]; off only to show in tests what it
+    /// saves).
+    pub probe: bool,
     /// Warm starts at entry, restored when a solve fails.
     entry_p: Vec<f64>,
     entry_delta: Vec<f64>,
@@ -96,6 +107,7 @@ impl CouplingWork {
             dcoef: FilmCoeffs::new(n),
             dpc: vec![0.0; n],
             gmres: Gmres::new(n, NEWTON_RESTART),
+            probe: true,
             entry_p: vec![0.0; n],
             entry_delta: vec![0.0; n],
         }
@@ -236,6 +248,7 @@ impl FilmSolver {
                 derivatives_done = true;
             }
             film.reynolds.linearize(&film.coeffs, &cw.dcoef, u, &st.p);
+            let probe_on = cw.probe;
             let CouplingWork {
                 dpc,
                 tmp,
@@ -245,15 +258,34 @@ impl FilmSolver {
                 ..
             } = cw;
             // An inexact Newton step: whether or not GMRES met its forcing term, the outer
-            // iteration judges the step (eq. 27, the residual safeguard).
-            gmres.solve(
-                |v, y| coupled_operator(film, shell, dpc, tmp, v, y),
-                |_| {},
+            // iteration judges the step (eq. 27, the residual safeguard). After the first pass
+            // the solve looks at its iterate once on the way (at PROBE_FORCING): if the
+            // pressure change that iterate predicts is within the eq. 27 tolerance with the
+            // margin PROBE_MARGIN, this pass is the converged one and the rest of the solve,
+            // which would only sharpen a step that is not taken, is saved.
+            let probe_rtol = if safeguard && it > 0 && probe_on {
+                PROBE_FORCING
+            } else {
+                0.0
+            };
+            let mut ctx = (&mut *film, &mut *tmp);
+            let info = gmres.solve_probed(
+                &mut ctx,
+                |(film, tmp), v, y| coupled_operator(film, shell, dpc, tmp, v, y),
+                |(film, tmp), x| {
+                    total_pressure_response(film, dpc, x, tmp);
+                    let predicted: f64 = tmp.iter().map(|v| v.abs()).sum();
+                    predicted * PROBE_MARGIN <= tol * den
+                },
+                probe_rtol,
                 resid,
                 step,
                 NEWTON_FORCING,
                 NEWTON_KRYLOV_MAX,
             );
+            if info.probe_accepted {
+                return Ok((lcp, it as u32 + 1));
+            }
             if safeguard {
                 // The pressure change the next pass would make, to first order: J Δ (one more
                 // back-substitution). Within the eq. 27 tolerance, this pass's pressure is
@@ -404,5 +436,41 @@ mod tests {
             "plain Newton: {plain:?} (it must fail in the coupling, or the case no longer tests \
              the safeguard)"
         );
+    }
+
+    /// The look at the Newton step's iterate ([`PROBE_FORCING`]) on the first 5 ms of the
+    /// Table 5 start-up, full model on 36 × 8 (1 ms communication steps): it must save
+    /// back-substitutions (measured: 2122 with it, 2533 without, the Krylov iterations of
+    /// the passes it ends early) and change nothing else — its margin is meant to accept only
+    /// passes that the full solve accepts too, and then the pass returns the same pressure and
+    /// deflection, so states and outputs are bit-identical.
+    #[test]
+    fn the_probe_saves_back_substitutions_and_nothing_else_changes() {
+        let run = |probe: bool| {
+            let mut p = Params::default();
+            p.n_theta = 36;
+            p.n_z = 8;
+            let mut m = Model::new(p).unwrap();
+            m.ws.solver.coupling.probe = probe;
+            m.initialize(0.0, 1000.0).unwrap();
+            let speed = crate::driver::History::ramp(1000.0 * std::f64::consts::PI / 30.0, 0.1);
+            let load = crate::driver::History::constant(1000.0);
+            crate::driver::run(&mut m, &speed, &load, 5e-3, 1e-3, |_| {}).unwrap();
+            (*m.total_stats(), m.state.pos, m.state.vel, *m.outputs())
+        };
+        let (with, pos_w, vel_w, out_w) = run(true);
+        let (without, pos_wo, vel_wo, out_wo) = run(false);
+        eprintln!(
+            "back-substitutions: {} with the probe, {} without",
+            with.back_substitutions, without.back_substitutions
+        );
+        assert!(
+            10 * with.back_substitutions <= 9 * without.back_substitutions,
+            "{with:?} vs {without:?}"
+        );
+        let mut same = without;
+        same.back_substitutions = with.back_substitutions;
+        assert_eq!(with, same);
+        assert_eq!((pos_w, vel_w, out_w), (pos_wo, vel_wo, out_wo));
     }
 }

@@ -22,6 +22,10 @@ pub struct StepStats {
     pub reynolds_solves: u64,
     /// Passes of the load–deformation iteration (paper eq. 27) summed over the film solves.
     pub coupling_passes: u64,
+    /// Back-substitutions on the Reynolds factorisations: one per active-set iteration and one
+    /// per perturbation solve (each Krylov iteration of the load–deformation Newton steps and
+    /// of the coupled sensitivities, each rigid sensitivity).
+    pub back_substitutions: u64,
     /// Refreshes of the lagged stiffness K = ∂F/∂x.
     pub stiffness_updates: u64,
     /// Thermal steps accepted.
@@ -43,6 +47,7 @@ impl AddAssign for StepStats {
         self.kink_retries += o.kink_retries;
         self.reynolds_solves += o.reynolds_solves;
         self.coupling_passes += o.coupling_passes;
+        self.back_substitutions += o.back_substitutions;
         self.stiffness_updates += o.stiffness_updates;
         self.thermal_steps += o.thermal_steps;
         self.thermal_rejected += o.thermal_rejected;

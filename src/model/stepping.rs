@@ -599,6 +599,7 @@ impl Model {
         let t_end = t_start + dt;
         let mut stats = StepStats::default();
         let lcp0 = self.ws.solver.film.reynolds.solve_count();
+        let bs0 = self.ws.solver.film.reynolds.back_substitutions();
         let mut trial = std::mem::replace(&mut self.ws.step.trial, State::empty());
         let mut backup = std::mem::replace(&mut self.ws.step.backup, State::empty());
         let mut sync = std::mem::replace(&mut self.ws.step.sync, State::empty());
@@ -624,6 +625,7 @@ impl Model {
         self.ws.step.backup = backup;
         self.ws.step.sync = sync;
         stats.reynolds_solves = self.ws.solver.film.reynolds.solve_count() - lcp0;
+        stats.back_substitutions = self.ws.solver.film.reynolds.back_substitutions() - bs0;
         self.last_stats = stats;
         self.total_stats += stats;
         result
