@@ -1092,6 +1092,139 @@ fn a_log_category_switched_off_is_silent() {
     assert!(f.messages().iter().any(|m| m.category == "logStatusError"));
 }
 
+/// The status queries: what this FMU can answer (the last successful time, whether it asked
+/// to terminate) is tested with the failing step; every other kind is answered `fmi2Discard`
+/// with the kind named and why, a kind that does not exist `fmi2Error`.
+#[test]
+fn status_queries_say_which_kind_is_unavailable_and_why() {
+    let f = Fmu::new();
+    f.initialise();
+    let sync = "fmi2DoStep is synchronous and never returns fmi2Pending";
+    let other = "that status has another type";
+    let (mut st, mut r, mut i, mut b, mut sv) = (fmi2OK, 0.0, 0, 0, null());
+    let cases: [(
+        &dyn Fn(&mut fmi2Status, &mut f64, &mut i32, &mut i32, &mut fmi2String) -> fmi2Status,
+        &str,
+    ); 8] = [
+        (
+            &|st, _, _, _, _| fmi2GetStatus(f.c, fmi2DoStepStatus, st),
+            "fmi2GetStatus: fmi2DoStepStatus not available: ",
+        ),
+        (
+            &|st, _, _, _, _| fmi2GetStatus(f.c, fmi2PendingStatus, st),
+            "fmi2GetStatus: fmi2PendingStatus not available: ",
+        ),
+        (
+            &|st, _, _, _, _| fmi2GetStatus(f.c, fmi2LastSuccessfulTime, st),
+            "fmi2GetStatus: fmi2LastSuccessfulTime not available: ",
+        ),
+        (
+            &|st, _, _, _, _| fmi2GetStatus(f.c, fmi2Terminated, st),
+            "fmi2GetStatus: fmi2Terminated not available: ",
+        ),
+        (
+            &|_, r, _, _, _| fmi2GetRealStatus(f.c, fmi2Terminated, r),
+            "fmi2GetRealStatus: fmi2Terminated not available: ",
+        ),
+        (
+            &|_, _, i, _, _| fmi2GetIntegerStatus(f.c, fmi2PendingStatus, i),
+            "fmi2GetIntegerStatus: fmi2PendingStatus not available: ",
+        ),
+        (
+            &|_, _, _, b, _| fmi2GetBooleanStatus(f.c, fmi2DoStepStatus, b),
+            "fmi2GetBooleanStatus: fmi2DoStepStatus not available: ",
+        ),
+        (
+            &|_, _, _, _, sv| fmi2GetStringStatus(f.c, fmi2LastSuccessfulTime, sv),
+            "fmi2GetStringStatus: fmi2LastSuccessfulTime not available: ",
+        ),
+    ];
+    for (k, (call, what)) in cases.iter().enumerate() {
+        f.clear();
+        assert_eq!(
+            call(&mut st, &mut r, &mut i, &mut b, &mut sv),
+            fmi2Discard,
+            "{what}"
+        );
+        let why = if what.contains("DoStepStatus") || what.contains("PendingStatus") {
+            sync
+        } else {
+            other
+        };
+        assert!(
+            f.logged(&format!("{what}{why}")),
+            "case {k}: {:?}",
+            f.messages()
+        );
+        assert_eq!(f.state(), MState::StepComplete, "case {k}");
+    }
+    f.clear();
+    assert_eq!(fmi2GetStatus(f.c, 17, &mut st), fmi2Error);
+    assert!(
+        f.logged("fmi2GetStatus: status kind 17 does not exist"),
+        "{:?}",
+        f.messages()
+    );
+}
+
+/// This FMU has no String variables: an empty request needs no arrays and is fine; a value
+/// reference is unknown; a null value array with a value reference is a null pointer.
+#[test]
+fn string_access_is_refused_with_the_reason() {
+    let f = Fmu::new();
+    f.initialise();
+    let vr0: u32 = 0;
+    let mut out: fmi2String = null();
+    let out_p: *mut fmi2String = &mut out;
+    let empty: fmi2String = c"".as_ptr();
+    assert_eq!(fmi2GetString(f.c, null(), 0, null_mut()), fmi2OK);
+    assert_eq!(fmi2SetString(f.c, &vr0, 0, null()), fmi2OK);
+    let cases: [(&dyn Fn() -> fmi2Status, &str); 4] = [
+        (
+            &|| fmi2GetString(f.c, &vr0, 1, null_mut()),
+            "fmi2GetString: value[] is a null pointer",
+        ),
+        (
+            &|| fmi2SetString(f.c, &vr0, 1, null()),
+            "fmi2SetString: value[] is a null pointer",
+        ),
+        (
+            &|| fmi2GetString(f.c, &vr0, 1, out_p),
+            "fmi2GetString: value reference 0: this FMU has no String variables",
+        ),
+        (
+            &|| fmi2SetString(f.c, &vr0, 1, &empty),
+            "fmi2SetString: value reference 0: this FMU has no String variables",
+        ),
+    ];
+    for (call, what) in cases {
+        assert_eq!(fmi2Reset(f.c), fmi2OK);
+        f.initialise();
+        f.clear();
+        assert_eq!(call(), fmi2Error, "{what}");
+        assert!(f.logged(what), "{what}: {:?}", f.messages());
+    }
+}
+
+/// fmi2FreeInstance frees: with the call log on, it says so (the last message of the
+/// instance), and the instance is gone (the pointer is no longer accepted: the memory is
+/// freed, so only the log can be looked at).
+#[test]
+fn freeing_an_instance_is_logged() {
+    let mut f = Fmu::new();
+    let cats = [c"logCalls".as_ptr()];
+    assert_eq!(fmi2SetDebugLogging(f.c, fmi2True, 1, cats.as_ptr()), fmi2OK);
+    f.clear();
+    fmi2FreeInstance(f.c);
+    f.c = null_mut();
+    let msgs = f.messages();
+    assert!(
+        msgs.last()
+            .is_some_and(|m| m.text == "fmi2FreeInstance" && m.category == "logCalls"),
+        "{msgs:?}"
+    );
+}
+
 // ---------------------------------------------------------------------------------------------
 // Input derivatives.
 

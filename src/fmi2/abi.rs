@@ -939,6 +939,32 @@ mod tests {
         log.lock().unwrap().push((status, s(cat), s(msg)));
     }
 
+    /// The state after a call's status: fmi2Fatal makes the instance fatal, fmi2Error makes it
+    /// erroneous unless it is fatal already (fatal is final), other statuses leave it (no
+    /// body returns fmi2Fatal today, a panic sets it directly, so only this test sees it).
+    #[test]
+    fn the_status_of_a_call_moves_the_state() {
+        let logger = Logger {
+            callback: None,
+            env: std::ptr::null_mut(),
+            instance_name: CString::default(),
+        };
+        let mut inst = Instance::new("p".into(), logger, false, None);
+        for (from, status, to) in [
+            (MState::StepComplete, fmi2OK, MState::StepComplete),
+            (MState::StepComplete, fmi2Warning, MState::StepComplete),
+            (MState::StepComplete, fmi2Discard, MState::StepComplete),
+            (MState::StepComplete, fmi2Error, MState::Error),
+            (MState::StepComplete, fmi2Fatal, MState::Fatal),
+            (MState::Error, fmi2Fatal, MState::Fatal),
+            (MState::Fatal, fmi2Error, MState::Fatal),
+        ] {
+            inst.state = from;
+            after(&mut inst, status);
+            assert_eq!(inst.state, to, "{from:?} after {status:?}");
+        }
+    }
+
     #[test]
     fn a_panic_becomes_fatal_and_only_freeing_is_left() {
         let log: Log = std::sync::Mutex::new(Vec::new());
