@@ -335,6 +335,9 @@ pub struct ThermalModel {
     delta: Vec<f64>,
     balance: EnergyBalance,
     stats: SolverStats,
+    /// Relative residual at which the iterative solve stops ([`SOLVER_TOLERANCE`] unless
+    /// set by [`ThermalModel::set_solver_tolerance`]).
+    tolerance: f64,
 }
 
 /// Linear-solver statistics (cumulative since construction, plus the last step).
@@ -346,6 +349,8 @@ pub struct SolverStats {
     pub last_residual: f64,
     /// Steps solved so far.
     pub steps: usize,
+    /// BiCGSTAB iterations summed over the steps.
+    pub iterations: usize,
     /// Steps that needed the direct LU fallback.
     pub lu_fallbacks: usize,
 }
@@ -874,6 +879,7 @@ impl ThermalModel {
             delta: vec![0.0; n],
             balance: EnergyBalance::default(),
             stats: SolverStats::default(),
+            tolerance: SOLVER_TOLERANCE,
         };
         model.balance.inlet_temperature = model.g.t_s;
         Ok(model)
@@ -1228,12 +1234,13 @@ impl ThermalModel {
                     a,
                     &self.w.rhs,
                     &mut self.delta,
-                    SOLVER_TOLERANCE,
+                    self.tolerance,
                     SOLVER_MAX_ITERATIONS,
                 )
             })
             .is_ok();
         self.stats.last_iterations = self.krylov.iterations;
+        self.stats.iterations += self.krylov.iterations;
         self.stats.last_residual = self.krylov.residual;
         if !krylov_ok {
             self.stats.lu_fallbacks += 1;
@@ -1250,6 +1257,18 @@ impl ThermalModel {
             lu.solve_transpose_in_place(&mut self.delta);
             self.stats.last_residual = f64::NAN;
         }
+        Ok(())
+    }
+
+    /// Sets the relative residual ‖b − AΔT‖/‖b‖ at which the iterative solve of a step stops
+    /// (default [`SOLVER_TOLERANCE`]); refused unless in [1e-14, 1e-6].
+    pub fn set_solver_tolerance(&mut self, tol: f64) -> Result<(), String> {
+        if !(1e-14..=1e-6).contains(&tol) {
+            return Err(format!(
+                "thermal solver tolerance {tol:e} must be in [1e-14, 1e-6]"
+            ));
+        }
+        self.tolerance = tol;
         Ok(())
     }
 
