@@ -86,3 +86,26 @@ fn documentation_names_every_variable() {
         );
     }
 }
+
+/// The unit table holds only units that some variable uses, and the description declares each
+/// of them once (`<Unit name=…>` in `<UnitDefinitions>`): a unit added to the table without a
+/// variable, or a variable's unit missing from it, shows here.
+#[test]
+fn every_unit_of_the_table_is_used_and_declared_once() {
+    let xml = fmi2::model_description_xml().unwrap();
+    let vars = fmi2::vars::variables();
+    for u in fmi2::vars::UNITS {
+        assert!(
+            vars.iter().any(|v| v.unit == u.name),
+            "unit {} is used by no variable",
+            u.name
+        );
+        assert_eq!(
+            xml.matches(&format!("<Unit name=\"{}\"", u.name)).count(),
+            1,
+            "{}",
+            u.name
+        );
+    }
+    assert_eq!(xml.matches("<Unit name=").count(), fmi2::vars::UNITS.len());
+}
