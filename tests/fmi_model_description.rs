@@ -87,6 +87,26 @@ fn documentation_names_every_variable() {
     }
 }
 
+/// The documentation's variable table gives each parameter's default in its unit and, where
+/// it has one, in its display unit (Table 5 defaults): a boolean as true/false, an integer as
+/// is, a Real with its unit, the display value converted with factor and offset.
+#[test]
+fn documentation_gives_defaults_in_units_and_display_units() {
+    let html = fmi2::documentation_html().unwrap();
+    for (name, kind, shown) in [
+        ("model.thermal", "Boolean", "true"),
+        ("grid.n_theta", "Integer", "144"),
+        ("bearing.nu", "Real", "0.37"),
+        ("bearing.density", "Real", "2710 kg/m3"),
+        ("bearing.clearance", "Real", "4e-5 m (40 um)"),
+        ("oil.supply_temperature", "Real", "313.15 K (40 degC)"),
+    ] {
+        let vr = fmi2::vars::by_name(name).unwrap().vr;
+        let cell = format!("<code>{name}</code></td><td>{vr}</td><td>{kind}</td><td>{shown}</td>");
+        assert!(html.contains(&cell), "{cell}");
+    }
+}
+
 /// The unit table holds only units that some variable uses, and the description declares each
 /// of them once (`<Unit name=…>` in `<UnitDefinitions>`): a unit added to the table without a
 /// variable, or a variable's unit missing from it, shows here.
