@@ -105,6 +105,52 @@ fn documentation_gives_defaults_in_units_and_display_units() {
         let cell = format!("<code>{name}</code></td><td>{vr}</td><td>{kind}</td><td>{shown}</td>");
         assert!(html.contains(&cell), "{cell}");
     }
+    // The range column: a parameter's accepted interval, an input's condition, none for a
+    // switch.
+    for (name, range) in [
+        (
+            "grid.n_theta",
+            "<td>144</td><td>[8, 2048]</td><td>&ndash;</td>",
+        ),
+        (
+            "bearing.clearance",
+            "<td>4e-5 m (40 um)</td><td>[1e-6, 0.1]</td><td>m (um)</td>",
+        ),
+        (
+            "shaft_speed",
+            "<td>0 rad/s (0 rpm)</td><td>&ge; 0, finite</td><td>rad/s (rpm)</td>",
+        ),
+        ("model.thermal", "<td>true</td><td></td><td>&ndash;</td>"),
+    ] {
+        let row = format!("<code>{name}</code>");
+        let at = html.find(&row).unwrap();
+        let line = &html[at..at + html[at..].find('\n').unwrap()];
+        assert!(line.contains(range), "{line}");
+    }
+    // Each section lists exactly its variables.
+    let section = |from: &str, to: &str| {
+        let a = html.find(from).unwrap();
+        let b = a + html[a..].find(to).unwrap();
+        html[a..b].matches("<tr><td><code>").count()
+    };
+    let count = |c: fmi2::vars::Causality| {
+        fmi2::vars::variables()
+            .iter()
+            .filter(|v| v.causality == c)
+            .count()
+    };
+    assert_eq!(
+        section("<h2>Inputs", "<h2>Outputs"),
+        count(fmi2::vars::Causality::Input)
+    );
+    assert_eq!(
+        section("<h2>Outputs", "<h2>Parameters"),
+        count(fmi2::vars::Causality::Output)
+    );
+    assert_eq!(
+        section("<h2>Parameters", "<h2>Interface behaviour"),
+        count(fmi2::vars::Causality::Parameter)
+    );
 }
 
 /// The unit table holds only units that some variable uses, and the description declares each
