@@ -718,3 +718,48 @@ fn journal_cells_follow_the_documented_layout() {
         assert_eq!(m.initial_state().journal.len(), m.n_zj() * p.n_r_journal);
     }
 }
+
+/// The upwind advection and the oil hole's inflow on both sides of the hole: a concentric film
+/// sheared at +U and at −U (no pressure, uniform h) is the same problem mirrored about the
+/// hole's centre line θ = 90° (cell i ↔ n_θ/2 − 1 − i: the hole's cells map onto themselves),
+/// so after some steps the film temperatures of one are those of the other mirrored, to the
+/// solver's round-off. Oil leaving the hole downstream and oil carried back into it from the
+/// other side take different branches of the advection for +U and −U; a sign or factor wrong
+/// in one breaks the mirror.
+#[test]
+fn reversed_shear_mirrors_the_temperature_field_about_the_hole() {
+    let p = Params::default();
+    let (g, mut m_pos) = setup(&p);
+    let (_, mut m_neg) = setup(&p);
+    let mut f = Film::quiet(&p, &g);
+    f.u = u_1000rpm(&p);
+    let (mut s_pos, mut s_neg) = (m_pos.initial_state(), m_neg.initial_state());
+    for _ in 0..5 {
+        m_pos.step(&mut s_pos, &f.input(), 0.1).unwrap();
+    }
+    f.u = -f.u;
+    for _ in 0..5 {
+        m_neg.step(&mut s_neg, &f.input(), 0.1).unwrap();
+    }
+    let nc = g.len();
+    let (mut t_pos, mut t_neg) = (vec![0.0; nc], vec![0.0; nc]);
+    m_pos.film_mean_temperature(&s_pos, &mut t_pos);
+    m_neg.film_mean_temperature(&s_neg, &mut t_neg);
+    let nt = g.n_theta;
+    let rise = t_pos.iter().fold(0.0f64, |a, &t| a.max(t)) - p.ambient_temperature;
+    assert!(rise > 0.1, "the shear heats the film ({rise} K)");
+    let mut worst = 0.0f64;
+    let mut asym = 0.0f64;
+    for k in 0..g.n_z {
+        for i in 0..nt {
+            let j = (nt / 2 + nt - 1 - i) % nt;
+            worst = worst.max((t_pos[g.idx(i, k)] - t_neg[g.idx(j, k)]).abs());
+            asym = asym.max((t_pos[g.idx(i, k)] - t_pos[g.idx(j, k)]).abs());
+        }
+    }
+    // The field itself is not symmetric (the oil is carried downstream): the comparison has
+    // something to see.
+    assert!(asym > 1e-3, "asymmetry of one field {asym} K");
+    eprintln!("rise {rise} K, asymmetry {asym} K, mirror mismatch {worst} K");
+    assert!(worst < 1e-8, "mirror mismatch {worst} K (rise {rise} K)");
+}
