@@ -927,6 +927,53 @@ pub fn resource_path(uri: &str) -> Option<PathBuf> {
 mod tests {
     use super::*;
 
+    /// An initialised instance on a small rigid isothermal model.
+    fn initialised() -> Instance {
+        let logger = Logger {
+            callback: None,
+            env: std::ptr::null_mut(),
+            instance_name: std::ffi::CString::default(),
+        };
+        let mut inst = Instance::new("t".into(), logger, false, None);
+        inst.values.params.n_theta = 24;
+        inst.values.params.n_z = 4;
+        inst.values.params.elastic_on = false;
+        inst.values.params.thermal_on = false;
+        assert_eq!(inst.setup_experiment(None, 0.0, None), fmi2OK);
+        assert_eq!(inst.enter_initialization_mode(), fmi2OK);
+        assert_eq!(inst.exit_initialization_mode(), fmi2OK);
+        inst
+    }
+
+    /// The header of a serialized state carries the grid of the model in it, and a state whose
+    /// header grid disagrees with its model's (a hand-made one, with a valid digest) is
+    /// refused.
+    #[test]
+    fn the_state_header_carries_the_grid_and_must_agree() {
+        let inst = initialised();
+        let bytes = inst.serialize(&inst.snapshot()).unwrap();
+        let body = &bytes[..bytes.len() - DIGEST_LEN];
+        let opts = bincode::DefaultOptions::new().with_fixint_encoding();
+        let mut env: Envelope = opts.deserialize(body).unwrap();
+        let p = &inst.values.params;
+        assert_eq!(
+            env.header.grid,
+            [
+                24,
+                4,
+                p.n_r_shell as u64,
+                p.n_film as u64,
+                p.n_r_journal as u64
+            ]
+        );
+        assert!(inst.deserialize(&bytes).is_ok());
+        env.header.grid[1] = 8;
+        let mut forged = bincode::serialize(&env).unwrap();
+        let digest = Sha256::digest(&forged);
+        forged.extend_from_slice(&digest);
+        assert_eq!(inst.deserialize(&forged).err(), Some(fmi2Error));
+    }
+
     #[test]
     fn resource_uris() {
         assert_eq!(
