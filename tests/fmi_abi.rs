@@ -853,6 +853,80 @@ fn communication_point_and_step_size_checked() {
     fmi2FreeFMUstate(f.c, &mut { snap });
 }
 
+/// fmi2SetupExperiment checks its times and tolerance: a start time that is not finite, a stop
+/// time before the start or not finite, a tolerance that is not positive and finite are refused
+/// with the value named; the instance is then in the error state (reset for the next case).
+#[test]
+fn setup_experiment_refuses_bad_times_and_tolerances() {
+    let f = Fmu::new();
+    let cases: [(fmi2Boolean, f64, f64, fmi2Boolean, f64, &str); 6] = [
+        (
+            fmi2False,
+            0.0,
+            f64::NAN,
+            fmi2False,
+            0.0,
+            "startTime NaN is not finite",
+        ),
+        (
+            fmi2False,
+            0.0,
+            1.0,
+            fmi2True,
+            0.5,
+            "stopTime 0.5 is not a finite number >= startTime 1",
+        ),
+        (
+            fmi2False,
+            0.0,
+            0.0,
+            fmi2True,
+            f64::INFINITY,
+            "stopTime inf is not a finite number",
+        ),
+        (
+            fmi2False,
+            0.0,
+            0.0,
+            fmi2True,
+            f64::NAN,
+            "stopTime NaN is not a finite number",
+        ),
+        (
+            fmi2True,
+            0.0,
+            0.0,
+            fmi2False,
+            0.0,
+            "tolerance 0: a tolerance must be",
+        ),
+        (
+            fmi2True,
+            f64::INFINITY,
+            0.0,
+            fmi2False,
+            0.0,
+            "tolerance inf: a tolerance must be",
+        ),
+    ];
+    for (tol_on, tol, start, stop_on, stop, what) in cases {
+        assert_eq!(fmi2Reset(f.c), fmi2OK);
+        f.clear();
+        assert_eq!(
+            fmi2SetupExperiment(f.c, tol_on, tol, start, stop_on, stop),
+            fmi2Error,
+            "{what}"
+        );
+        assert!(f.logged(what), "{what}: {:?}", f.messages());
+    }
+    // Stop time equal to the start time, and an ignored tolerance: accepted.
+    assert_eq!(fmi2Reset(f.c), fmi2OK);
+    assert_eq!(
+        fmi2SetupExperiment(f.c, fmi2False, 0.0, 1.0, fmi2True, 1.0),
+        fmi2OK
+    );
+}
+
 #[test]
 fn stop_time_is_enforced() {
     let f = Fmu::new();
