@@ -927,6 +927,67 @@ fn setup_experiment_refuses_bad_times_and_tolerances() {
     );
 }
 
+/// Outputs read in initialization mode are those of the initial equilibrium for the values set
+/// so far (the model is built and solved on demand), and equal what the instance gives after
+/// fmi2ExitInitializationMode; the equilibrium follows the load set before it.
+#[test]
+fn outputs_in_initialization_mode_are_the_initial_equilibrium() {
+    let ecc = vr("eccentricity_ratio");
+    let at = |load: f64| {
+        let f = Fmu::new();
+        f.small();
+        f.setup();
+        assert_eq!(fmi2EnterInitializationMode(f.c), fmi2OK);
+        assert_eq!(f.set_real(&[EXTERNAL_LOAD], &[load]), fmi2OK);
+        let during = f
+            .get_real(&[ecc])
+            .expect("an output in initialization mode");
+        assert_eq!(fmi2ExitInitializationMode(f.c), fmi2OK);
+        let after = f.get_real(&[ecc]).unwrap();
+        assert_eq!(during, after);
+        after[0]
+    };
+    let (e1, e2) = (at(1000.0), at(2000.0));
+    assert!(e2 > e1 + 1e-3, "{e1} {e2}");
+}
+
+/// After fmi2Reset the next initialisation takes the new values: a new load (same model, its
+/// buffers kept) and a new parameter (a new model) give exactly what a fresh instance with
+/// those values gives.
+#[test]
+fn reinitialising_after_reset_takes_the_new_values() {
+    let ecc = vr("eccentricity_ratio");
+    let fresh = |load: f64, n_z: i32| {
+        let f = Fmu::new();
+        f.small();
+        assert_eq!(f.set_int("grid.n_z", n_z), fmi2OK);
+        assert_eq!(f.set_real(&[EXTERNAL_LOAD], &[load]), fmi2OK);
+        f.setup();
+        assert_eq!(fmi2EnterInitializationMode(f.c), fmi2OK);
+        assert_eq!(fmi2ExitInitializationMode(f.c), fmi2OK);
+        f.get_real(&[ecc]).unwrap()[0]
+    };
+    let f = Fmu::new();
+    f.initialise();
+    let e0 = f.get_real(&[ecc]).unwrap()[0];
+    for (load, n_z) in [(2000.0, 8), (2000.0, 6), (1000.0, 8)] {
+        assert_eq!(fmi2Reset(f.c), fmi2OK);
+        f.small();
+        assert_eq!(f.set_int("grid.n_z", n_z), fmi2OK);
+        assert_eq!(f.set_real(&[EXTERNAL_LOAD], &[load]), fmi2OK);
+        f.setup();
+        assert_eq!(fmi2EnterInitializationMode(f.c), fmi2OK);
+        assert_eq!(fmi2ExitInitializationMode(f.c), fmi2OK);
+        let e = f.get_real(&[ecc]).unwrap()[0];
+        assert_eq!(e, fresh(load, n_z), "load {load}, n_z {n_z}");
+        if load == 1000.0 {
+            assert_eq!(e, e0);
+        } else {
+            assert!(e > e0 + 1e-3, "{e0} {e}");
+        }
+    }
+}
+
 #[test]
 fn stop_time_is_enforced() {
     let f = Fmu::new();

@@ -945,6 +945,39 @@ mod tests {
         inst
     }
 
+    /// A model built in initialization mode (for an output read there) is kept when only an
+    /// input changes before fmi2ExitInitializationMode: the same model (its buffers) solves the
+    /// new equilibrium, no rebuild.
+    #[test]
+    fn the_model_is_kept_when_only_an_input_changes() {
+        let logger = Logger {
+            callback: None,
+            env: std::ptr::null_mut(),
+            instance_name: std::ffi::CString::default(),
+        };
+        let mut inst = Instance::new("t".into(), logger, false, None);
+        inst.values.params.n_theta = 24;
+        inst.values.params.n_z = 4;
+        inst.values.params.elastic_on = false;
+        inst.values.params.thermal_on = false;
+        assert_eq!(inst.setup_experiment(None, 0.0, None), fmi2OK);
+        assert_eq!(inst.enter_initialization_mode(), fmi2OK);
+        let ecc = vars::by_name("eccentricity_ratio").unwrap().vr;
+        let mut e = [0.0];
+        assert_eq!(inst.get("fmi2GetReal", Kind::Real, &[ecc], &mut e), fmi2OK);
+        let buffer = inst.model.as_ref().unwrap().film().as_ptr();
+        let load = vars::by_name("external_load").unwrap().vr;
+        assert_eq!(
+            inst.set("fmi2SetReal", Kind::Real, &[load], &[2000.0]),
+            fmi2OK
+        );
+        assert_eq!(inst.exit_initialization_mode(), fmi2OK);
+        let mut e2 = [0.0];
+        assert_eq!(inst.get("fmi2GetReal", Kind::Real, &[ecc], &mut e2), fmi2OK);
+        assert!(e2[0] > e[0] + 1e-3, "{e:?} {e2:?}");
+        assert_eq!(inst.model.as_ref().unwrap().film().as_ptr(), buffer);
+    }
+
     /// The header of a serialized state carries the grid of the model in it, and a state whose
     /// header grid disagrees with its model's (a hand-made one, with a valid digest) is
     /// refused.

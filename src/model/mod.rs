@@ -89,8 +89,8 @@ pub struct Model {
     core: Core,
     ws: Workspace,
     state: State,
-    /// Solver statistics of the last communication step and summed since construction (or
-    /// the last [`Model::reset_stats`]); not part of the state.
+    /// Solver statistics of the last communication step and summed since construction; not
+    /// part of the state.
     last_stats: StepStats,
     total_stats: StepStats,
 }
