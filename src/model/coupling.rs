@@ -421,6 +421,38 @@ mod tests {
             .evaluate(&m.core, &mut st, pos, [0.0, -1e-4], 5.0)
     }
 
+    /// The Anderson fallback after MAX_BACKTRACKS halvings in a row: the full model on 16 × 4
+    /// from its initial equilibrium (asperity contact at rest), the shaft put at 20 rad/s and
+    /// the journal moving into the bore at 0.1 mm/s. Newton's steps keep failing the residual
+    /// test here; with the fallback the solve converges (measured: 164 passes), with halving
+    /// alone (the fallback switched off) the deflection runs away and the film thickness
+    /// becomes non-finite. Found in a scan of 4 grids × 6 speeds × 4 velocities, where the
+    /// fallback engaged in 22 cases: it is needed in this one, slower than halving alone in
+    /// most (e.g. 146 against 26 passes on 8 × 2 at 2 rad/s, −0.1 mm/s), and in two cases on
+    /// 24 × 4 at 80 rad/s it fails where halving alone converges (README "Robustness").
+    #[test]
+    fn the_anderson_fallback_rescues_a_solve_that_halving_does_not() {
+        let mut p = Params::default();
+        p.n_theta = 16;
+        p.n_z = 4;
+        p.n_r_shell = 1;
+        p.n_film = 1;
+        p.n_r_journal = 1;
+        let mut m = Model::new(p).unwrap();
+        m.initialize(0.0, 1000.0).unwrap();
+        let mut st = m.state.clone();
+        let pos = st.pos;
+        let f =
+            m.ws.solver
+                .evaluate(&m.core, &mut st, pos, [0.0, -1e-4], 20.0)
+                .expect("converges with the fallback");
+        assert!(
+            f.coupling_iterations > 2 * MAX_BACKTRACKS,
+            "{}",
+            f.coupling_iterations
+        );
+    }
+
     #[test]
     fn newton_safeguard_converges_where_plain_newton_does_not() {
         squeezed_start(CouplingMethod::Newton).expect("safeguarded Newton");
