@@ -1419,6 +1419,17 @@ mod tests {
         assert!(thin > 359.0 && thick < 351.0, "{thin} {thick}");
     }
 
+    /// Two conductances in series (the shell's half-cell and the film's half-layer at the
+    /// bore): 1/g = 1/a + 1/b, and 0 when either is 0 (an open circuit).
+    #[test]
+    fn series_conductance() {
+        assert!((series(2.0, 3.0) - 1.2).abs() < 1e-15);
+        assert!((series(3.0, 2.0) - 1.2).abs() < 1e-15);
+        assert!((series(1e-3, 1e3) - 1e-3 / (1.0 + 1e-6)).abs() < 1e-18);
+        assert_eq!(series(0.0, 5.0), 0.0);
+        assert_eq!(series(5.0, 0.0), 0.0);
+    }
+
     /// The film layer integrals sum to the whole-film flows U h/2 and h³/6.
     #[test]
     fn layer_integrals_sum_to_film_flow() {

@@ -850,6 +850,15 @@ fn communication_point_and_step_size_checked() {
     // Rounding-level differences in the communication point are accepted.
     assert_eq!(f.step(1e-3 * (1.0 + 1e-13), 1e-3), fmi2OK);
     assert!((f.inst().time() - 2e-3).abs() < 1e-15);
+    // The tolerance is relative (1e-9 of the larger of the times and the step): at t = 2 ms,
+    // 1e-11 s off (5e-9) is refused, 1e-12 s off (5e-10) accepted.
+    let snap2 = f.get_state();
+    f.clear();
+    assert_eq!(f.step(2e-3 + 1e-11, 1e-3), fmi2Error);
+    assert!(f.logged("does not match the FMU's time"));
+    assert_eq!(fmi2SetFMUstate(f.c, snap2), fmi2OK);
+    assert_eq!(f.step(2e-3 + 1e-12, 1e-3), fmi2OK);
+    fmi2FreeFMUstate(f.c, &mut { snap2 });
     fmi2FreeFMUstate(f.c, &mut { snap });
 }
 
