@@ -623,6 +623,33 @@ mod tests {
             "{looks:?}"
         );
         assert_eq!(info, reference);
+        // The look comes at the first iteration whose relative residual is ≤ 0.1: after as
+        // many operator applications as a plain solve to 0.1 takes, whatever the scale of b.
+        let mut x01 = vec![0.0; n];
+        let to_01 = g.solve(|v, y| apply(&mut (), v, y), |_| {}, &b, &mut x01, 0.1, 1000);
+        for scale in [1.0, 1e6, 1e-6] {
+            let bs: Vec<f64> = b.iter().map(|v| v * scale).collect();
+            let mut at = None;
+            let mut count = 0usize;
+            let mut xs = vec![0.0; n];
+            g.solve_probed(
+                &mut count,
+                |c, v, y| {
+                    *c += 1;
+                    apply(&mut (), v, y)
+                },
+                |c, _| {
+                    at = Some(*c);
+                    false
+                },
+                0.1,
+                &bs,
+                &mut xs,
+                1e-10,
+                1000,
+            );
+            assert_eq!(at, Some(to_01.iterations), "b × {scale}");
+        }
         assert!(!info.probe_accepted);
         assert_eq!(x, plain);
         // Accepted: the solve ends with the iterate seen, before the tolerance.
