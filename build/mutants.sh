@@ -55,7 +55,7 @@ declare -A TESTS=(
     [params]="--lib"
     [elastic]="--lib --test elastic"
     [thermal]="--lib --test thermal"
-    [fmi2]="--lib --test fmi_abi --test fmi_model_description"
+    [fmi2]="--lib --test fmi_abi --test fmi_model_description --test fmi_robust --test fmi_params"
     [driver]="--lib --test core --test cli"
     [model]="--lib --test cli --test core --test elastic --test fmi_abi --test stepping --test tehd -- --skip full_model_startup_trends_and_isothermal_comparison --skip a_huge_communication_step_costs_what_the_physics_needs"
 )

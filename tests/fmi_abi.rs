@@ -1008,7 +1008,15 @@ fn stop_time_is_enforced() {
     assert_eq!(fmi2EnterInitializationMode(f.c), fmi2OK);
     assert_eq!(fmi2ExitInitializationMode(f.c), fmi2OK);
     assert_eq!(f.step(0.0, 1e-3), fmi2OK);
-    assert_eq!(f.step(1e-3, 1e-3), fmi2OK);
+    // Past the stop time by more than its tolerance (1e-9 of it): 1e-10 s over 2 ms is 5e-8.
+    let snap = f.get_state();
+    assert_eq!(f.step(1e-3, 1e-3 + 1e-10), fmi2Error);
+    assert!(f.logged("passes the stopTime"));
+    assert_eq!(fmi2SetFMUstate(f.c, snap), fmi2OK);
+    fmi2FreeFMUstate(f.c, &mut { snap });
+    f.clear();
+    // Within it (1e-13 s, 5e-11) the step is taken, to the stop time.
+    assert_eq!(f.step(1e-3, 1e-3 + 1e-13), fmi2OK);
     assert_eq!(f.step(2e-3, 1e-3), fmi2Error);
     assert!(f.logged("passes the stopTime"));
 }

@@ -978,6 +978,34 @@ mod tests {
         assert_eq!(inst.model.as_ref().unwrap().film().as_ptr(), buffer);
     }
 
+    /// Restoring a state keeps the instance's model when the state's parameters are the same
+    /// (its buffers are reused), and builds the state's own model when they differ: the
+    /// restored instance then steps as the one the state was taken from.
+    #[test]
+    fn restoring_a_state_keeps_or_replaces_the_model_by_its_parameters() {
+        let mut a = initialised();
+        let snap = a.snapshot();
+        let buffer = a.model.as_ref().unwrap().film().as_ptr();
+        assert_eq!(a.do_step(0.0, 1e-3), fmi2OK);
+        let stepped = *a.model.as_ref().unwrap().outputs();
+        assert_eq!(a.restore(&snap), fmi2OK);
+        assert_eq!(a.model.as_ref().unwrap().film().as_ptr(), buffer);
+        // Another instance on a different grid takes the state, model and all.
+        let mut b = initialised();
+        assert_eq!(b.reset(), fmi2OK);
+        b.values.params.n_theta = 24;
+        b.values.params.n_z = 6;
+        b.values.params.elastic_on = false;
+        b.values.params.thermal_on = false;
+        assert_eq!(b.setup_experiment(None, 0.0, None), fmi2OK);
+        assert_eq!(b.enter_initialization_mode(), fmi2OK);
+        assert_eq!(b.exit_initialization_mode(), fmi2OK);
+        assert_eq!(b.restore(&snap), fmi2OK);
+        assert_eq!(b.model.as_ref().unwrap().params().n_z, 4);
+        assert_eq!(b.do_step(0.0, 1e-3), fmi2OK);
+        assert_eq!(*b.model.as_ref().unwrap().outputs(), stepped);
+    }
+
     /// The header of a serialized state carries the grid of the model in it, and a state whose
     /// header grid disagrees with its model's (a hand-made one, with a valid digest) is
     /// refused.
