@@ -1049,5 +1049,11 @@ mod tests {
         assert_eq!(resource_path("file://host/tmp/x"), None);
         assert_eq!(resource_path("http://x/y"), None);
         assert_eq!(resource_path("file:relative"), None);
+        // Escapes anywhere, at the very end too; a '%' without two characters after it stays.
+        assert_eq!(resource_path("file:///abcd%41"), Some("/abcdA".into()));
+        assert_eq!(resource_path("file:///a%20"), Some("/a ".into()));
+        assert_eq!(resource_path("file:///a%2"), Some("/a%2".into()));
+        assert_eq!(resource_path("file:///a%"), Some("/a%".into()));
+        assert_eq!(resource_path("file:///a%zz"), None);
     }
 }
