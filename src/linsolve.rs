@@ -379,13 +379,7 @@ impl Gmres {
                         // until the next operator application).
                         self.gy[..j_done].copy_from_slice(&self.g[..j_done]);
                         back_substitute(&self.hess, m, j_done, &mut self.gy);
-                        self.z.iter_mut().for_each(|v| *v = 0.0);
-                        for l in 0..j_done {
-                            let y = self.gy[l];
-                            for (z, v) in self.z.iter_mut().zip(&self.basis[l]) {
-                                *z += y * v;
-                            }
-                        }
+                        combine(&self.basis, &self.gy[..j_done], &mut self.z);
                         precond(ctx, &mut self.z);
                         for ((xt, x), z) in self.xt.iter_mut().zip(x.iter()).zip(&self.z) {
                             *xt = x + z;
@@ -405,13 +399,7 @@ impl Gmres {
             }
             // y = H⁻¹ g (upper triangular), x += M⁻¹ V y.
             back_substitute(&self.hess, m, j_done, &mut self.g);
-            self.z.iter_mut().for_each(|v| *v = 0.0);
-            for l in 0..j_done {
-                let y = self.g[l];
-                for (z, v) in self.z.iter_mut().zip(&self.basis[l]) {
-                    *z += y * v;
-                }
-            }
+            combine(&self.basis, &self.g[..j_done], &mut self.z);
             precond(ctx, &mut self.z);
             for (x, z) in x.iter_mut().zip(&self.z) {
                 *x += z;
@@ -450,6 +438,16 @@ fn back_substitute(hess: &[f64], m: usize, j: usize, g: &mut [f64]) {
             s -= hess[l * (m + 1) + i] * g[l];
         }
         g[i] = s / hess[i * (m + 1) + i];
+    }
+}
+
+/// z = Σ_l y_l v_l over the first y.len() basis vectors.
+fn combine(basis: &[Vec<f64>], y: &[f64], z: &mut [f64]) {
+    z.iter_mut().for_each(|v| *v = 0.0);
+    for (&yl, v) in y.iter().zip(basis) {
+        for (z, v) in z.iter_mut().zip(v) {
+            *z += yl * v;
+        }
     }
 }
 

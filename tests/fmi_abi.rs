@@ -1254,61 +1254,40 @@ fn status_queries_say_which_kind_is_unavailable_and_why() {
     let sync = "fmi2DoStep is synchronous and never returns fmi2Pending";
     let other = "that status has another type";
     let (mut st, mut r, mut i, mut b, mut sv) = (fmi2OK, 0.0, 0, 0, null());
-    let cases: [(
-        &dyn Fn(&mut fmi2Status, &mut f64, &mut i32, &mut i32, &mut fmi2String) -> fmi2Status,
-        &str,
-    ); 8] = [
-        (
-            &|st, _, _, _, _| fmi2GetStatus(f.c, fmi2DoStepStatus, st),
-            "fmi2GetStatus: fmi2DoStepStatus not available: ",
-        ),
-        (
-            &|st, _, _, _, _| fmi2GetStatus(f.c, fmi2PendingStatus, st),
-            "fmi2GetStatus: fmi2PendingStatus not available: ",
-        ),
-        (
-            &|st, _, _, _, _| fmi2GetStatus(f.c, fmi2LastSuccessfulTime, st),
-            "fmi2GetStatus: fmi2LastSuccessfulTime not available: ",
-        ),
-        (
-            &|st, _, _, _, _| fmi2GetStatus(f.c, fmi2Terminated, st),
-            "fmi2GetStatus: fmi2Terminated not available: ",
-        ),
-        (
-            &|_, r, _, _, _| fmi2GetRealStatus(f.c, fmi2Terminated, r),
-            "fmi2GetRealStatus: fmi2Terminated not available: ",
-        ),
-        (
-            &|_, _, i, _, _| fmi2GetIntegerStatus(f.c, fmi2PendingStatus, i),
-            "fmi2GetIntegerStatus: fmi2PendingStatus not available: ",
-        ),
-        (
-            &|_, _, _, b, _| fmi2GetBooleanStatus(f.c, fmi2DoStepStatus, b),
-            "fmi2GetBooleanStatus: fmi2DoStepStatus not available: ",
-        ),
-        (
-            &|_, _, _, _, sv| fmi2GetStringStatus(f.c, fmi2LastSuccessfulTime, sv),
-            "fmi2GetStringStatus: fmi2LastSuccessfulTime not available: ",
-        ),
+    let cases = [
+        ("fmi2GetStatus", fmi2DoStepStatus),
+        ("fmi2GetStatus", fmi2PendingStatus),
+        ("fmi2GetStatus", fmi2LastSuccessfulTime),
+        ("fmi2GetStatus", fmi2Terminated),
+        ("fmi2GetRealStatus", fmi2Terminated),
+        ("fmi2GetIntegerStatus", fmi2PendingStatus),
+        ("fmi2GetBooleanStatus", fmi2DoStepStatus),
+        ("fmi2GetStringStatus", fmi2LastSuccessfulTime),
     ];
-    for (k, (call, what)) in cases.iter().enumerate() {
+    let kind_name = |k: fmi2StatusKind| match k {
+        fmi2DoStepStatus => "fmi2DoStepStatus",
+        fmi2PendingStatus => "fmi2PendingStatus",
+        fmi2LastSuccessfulTime => "fmi2LastSuccessfulTime",
+        _ => "fmi2Terminated",
+    };
+    for (func, kind) in cases {
         f.clear();
-        assert_eq!(
-            call(&mut st, &mut r, &mut i, &mut b, &mut sv),
-            fmi2Discard,
-            "{what}"
-        );
-        let why = if what.contains("DoStepStatus") || what.contains("PendingStatus") {
+        let status = match func {
+            "fmi2GetStatus" => fmi2GetStatus(f.c, kind, &mut st),
+            "fmi2GetRealStatus" => fmi2GetRealStatus(f.c, kind, &mut r),
+            "fmi2GetIntegerStatus" => fmi2GetIntegerStatus(f.c, kind, &mut i),
+            "fmi2GetBooleanStatus" => fmi2GetBooleanStatus(f.c, kind, &mut b),
+            _ => fmi2GetStringStatus(f.c, kind, &mut sv),
+        };
+        assert_eq!(status, fmi2Discard, "{func} {kind}");
+        let why = if matches!(kind, fmi2DoStepStatus | fmi2PendingStatus) {
             sync
         } else {
             other
         };
-        assert!(
-            f.logged(&format!("{what}{why}")),
-            "case {k}: {:?}",
-            f.messages()
-        );
-        assert_eq!(f.state(), MState::StepComplete, "case {k}");
+        let what = format!("{func}: {} not available: {why}", kind_name(kind));
+        assert!(f.logged(&what), "{what}: {:?}", f.messages());
+        assert_eq!(f.state(), MState::StepComplete, "{what}");
     }
     f.clear();
     assert_eq!(fmi2GetStatus(f.c, 17, &mut st), fmi2Error);

@@ -927,8 +927,8 @@ pub fn resource_path(uri: &str) -> Option<PathBuf> {
 mod tests {
     use super::*;
 
-    /// An initialised instance on a small rigid isothermal model.
-    fn initialised() -> Instance {
+    /// An instance in initialization mode on a small rigid isothermal model, 24 × `n_z`.
+    fn in_initialization_mode(n_z: usize) -> Instance {
         let logger = Logger {
             callback: None,
             env: std::ptr::null_mut(),
@@ -936,11 +936,17 @@ mod tests {
         };
         let mut inst = Instance::new("t".into(), logger, false, None);
         inst.values.params.n_theta = 24;
-        inst.values.params.n_z = 4;
+        inst.values.params.n_z = n_z;
         inst.values.params.elastic_on = false;
         inst.values.params.thermal_on = false;
         assert_eq!(inst.setup_experiment(None, 0.0, None), fmi2OK);
         assert_eq!(inst.enter_initialization_mode(), fmi2OK);
+        inst
+    }
+
+    /// As [`in_initialization_mode`], initialised (24 × 4).
+    fn initialised() -> Instance {
+        let mut inst = in_initialization_mode(4);
         assert_eq!(inst.exit_initialization_mode(), fmi2OK);
         inst
     }
@@ -950,18 +956,7 @@ mod tests {
     /// new equilibrium, no rebuild.
     #[test]
     fn the_model_is_kept_when_only_an_input_changes() {
-        let logger = Logger {
-            callback: None,
-            env: std::ptr::null_mut(),
-            instance_name: std::ffi::CString::default(),
-        };
-        let mut inst = Instance::new("t".into(), logger, false, None);
-        inst.values.params.n_theta = 24;
-        inst.values.params.n_z = 4;
-        inst.values.params.elastic_on = false;
-        inst.values.params.thermal_on = false;
-        assert_eq!(inst.setup_experiment(None, 0.0, None), fmi2OK);
-        assert_eq!(inst.enter_initialization_mode(), fmi2OK);
+        let mut inst = in_initialization_mode(4);
         let ecc = vars::by_name("eccentricity_ratio").unwrap().vr;
         let mut e = [0.0];
         assert_eq!(inst.get("fmi2GetReal", Kind::Real, &[ecc], &mut e), fmi2OK);
@@ -991,14 +986,7 @@ mod tests {
         assert_eq!(a.restore(&snap), fmi2OK);
         assert_eq!(a.model.as_ref().unwrap().film().as_ptr(), buffer);
         // Another instance on a different grid takes the state, model and all.
-        let mut b = initialised();
-        assert_eq!(b.reset(), fmi2OK);
-        b.values.params.n_theta = 24;
-        b.values.params.n_z = 6;
-        b.values.params.elastic_on = false;
-        b.values.params.thermal_on = false;
-        assert_eq!(b.setup_experiment(None, 0.0, None), fmi2OK);
-        assert_eq!(b.enter_initialization_mode(), fmi2OK);
+        let mut b = in_initialization_mode(6);
         assert_eq!(b.exit_initialization_mode(), fmi2OK);
         assert_eq!(b.restore(&snap), fmi2OK);
         assert_eq!(b.model.as_ref().unwrap().params().n_z, 4);
