@@ -966,8 +966,8 @@ fn outputs_in_initialization_mode_are_the_initial_equilibrium() {
 #[test]
 fn reinitialising_after_reset_takes_the_new_values() {
     let ecc = vr("eccentricity_ratio");
-    let fresh = |load: f64, n_z: i32| {
-        let f = Fmu::new();
+    // Initialises `f` (fresh or reset) with the load and n_z; the eccentricity ratio.
+    let init = |f: &Fmu, load: f64, n_z: i32| {
         f.small();
         assert_eq!(f.set_int("grid.n_z", n_z), fmi2OK);
         assert_eq!(f.set_real(&[EXTERNAL_LOAD], &[load]), fmi2OK);
@@ -981,14 +981,8 @@ fn reinitialising_after_reset_takes_the_new_values() {
     let e0 = f.get_real(&[ecc]).unwrap()[0];
     for (load, n_z) in [(2000.0, 8), (2000.0, 6), (1000.0, 8)] {
         assert_eq!(fmi2Reset(f.c), fmi2OK);
-        f.small();
-        assert_eq!(f.set_int("grid.n_z", n_z), fmi2OK);
-        assert_eq!(f.set_real(&[EXTERNAL_LOAD], &[load]), fmi2OK);
-        f.setup();
-        assert_eq!(fmi2EnterInitializationMode(f.c), fmi2OK);
-        assert_eq!(fmi2ExitInitializationMode(f.c), fmi2OK);
-        let e = f.get_real(&[ecc]).unwrap()[0];
-        assert_eq!(e, fresh(load, n_z), "load {load}, n_z {n_z}");
+        let e = init(&f, load, n_z);
+        assert_eq!(e, init(&Fmu::new(), load, n_z), "load {load}, n_z {n_z}");
         if load == 1000.0 {
             assert_eq!(e, e0);
         } else {

@@ -406,9 +406,20 @@ mod tests {
     /// at 2–80 rad/s and ±0.1, 1 mm/s: the only such case there); with the backtracking and
     /// the Anderson fallback the same solve converges (measured: 22 passes).
     fn squeezed_start(method: CouplingMethod) -> Result<FilmForces, ModelError> {
+        solve_from_rest((8, 2), method, -1e-4, 5.0)
+    }
+
+    /// One coupled solve of the full model (one shell, film and journal layer) on the grid
+    /// `nt_nz` from its initial equilibrium (asperity contact at rest), the shaft put at
+    /// `omega` [rad/s] and the journal moving at `v_y` [m/s].
+    fn solve_from_rest(
+        nt_nz: (usize, usize),
+        method: CouplingMethod,
+        v_y: f64,
+        omega: f64,
+    ) -> Result<FilmForces, ModelError> {
         let mut p = Params::default();
-        p.n_theta = 8;
-        p.n_z = 2;
+        (p.n_theta, p.n_z) = nt_nz;
         p.n_r_shell = 1;
         p.n_film = 1;
         p.n_r_journal = 1;
@@ -418,7 +429,7 @@ mod tests {
         let mut st = m.state.clone();
         let pos = st.pos;
         m.ws.solver
-            .evaluate(&m.core, &mut st, pos, [0.0, -1e-4], 5.0)
+            .evaluate(&m.core, &mut st, pos, [0.0, v_y], omega)
     }
 
     /// The Anderson fallback after MAX_BACKTRACKS halvings in a row: the full model on 16 × 4
@@ -432,20 +443,8 @@ mod tests {
     /// 24 × 4 at 80 rad/s it fails where halving alone converges (README "Robustness").
     #[test]
     fn the_anderson_fallback_rescues_a_solve_that_halving_does_not() {
-        let mut p = Params::default();
-        p.n_theta = 16;
-        p.n_z = 4;
-        p.n_r_shell = 1;
-        p.n_film = 1;
-        p.n_r_journal = 1;
-        let mut m = Model::new(p).unwrap();
-        m.initialize(0.0, 1000.0).unwrap();
-        let mut st = m.state.clone();
-        let pos = st.pos;
-        let f =
-            m.ws.solver
-                .evaluate(&m.core, &mut st, pos, [0.0, -1e-4], 20.0)
-                .expect("converges with the fallback");
+        let f = solve_from_rest((16, 4), CouplingMethod::Newton, -1e-4, 20.0)
+            .expect("converges with the fallback");
         assert!(
             f.coupling_iterations > 2 * MAX_BACKTRACKS,
             "{}",
