@@ -490,20 +490,31 @@ mod tests {
         }
     }
 
+    /// y = A v for the convection–diffusion-like nonsymmetric tridiagonal test matrix.
+    fn tridiagonal(v: &[f64], y: &mut [f64]) {
+        let n = v.len();
+        for i in 0..n {
+            let l = if i > 0 { v[i - 1] } else { 0.0 };
+            let r = if i + 1 < n { v[i + 1] } else { 0.0 };
+            y[i] = 3.0 * v[i] - 1.5 * l - 0.5 * r;
+        }
+    }
+
+    /// b = A x for x_i = cos(0.7 i), n = 40.
+    fn tridiagonal_rhs() -> Vec<f64> {
+        let x_true: Vec<f64> = (0..40).map(|i| (i as f64 * 0.7).cos()).collect();
+        let mut b = vec![0.0; 40];
+        tridiagonal(&x_true, &mut b);
+        b
+    }
+
     #[test]
     fn gmres_solves_a_nonsymmetric_system_across_restarts() {
-        // Convection–diffusion-like tridiagonal, nonsymmetric; restart 5 < n forces restarts.
+        // Restart 5 < n forces restarts.
         let n = 40;
-        let apply = |v: &[f64], y: &mut [f64]| {
-            for i in 0..n {
-                let l = if i > 0 { v[i - 1] } else { 0.0 };
-                let r = if i + 1 < n { v[i + 1] } else { 0.0 };
-                y[i] = 3.0 * v[i] - 1.5 * l - 0.5 * r;
-            }
-        };
+        let apply = tridiagonal;
         let x_true: Vec<f64> = (0..n).map(|i| (i as f64 * 0.7).cos()).collect();
-        let mut b = vec![0.0; n];
-        apply(&x_true, &mut b);
+        let b = tridiagonal_rhs();
         let mut g = Gmres::new(n, 5);
         let mut x = vec![0.0; n];
         let info = g.solve(
@@ -571,16 +582,8 @@ mod tests {
     #[test]
     fn gmres_probe_sees_the_iterate_once_and_may_end_the_solve() {
         let n = 40;
-        let apply = |_: &mut (), v: &[f64], y: &mut [f64]| {
-            for i in 0..n {
-                let l = if i > 0 { v[i - 1] } else { 0.0 };
-                let r = if i + 1 < n { v[i + 1] } else { 0.0 };
-                y[i] = 3.0 * v[i] - 1.5 * l - 0.5 * r;
-            }
-        };
-        let x_true: Vec<f64> = (0..n).map(|i| (i as f64 * 0.7).cos()).collect();
-        let mut b = vec![0.0; n];
-        apply(&mut (), &x_true, &mut b);
+        let apply = |_: &mut (), v: &[f64], y: &mut [f64]| tridiagonal(v, y);
+        let b = tridiagonal_rhs();
         let b_norm = norm(&b);
         let mut g = Gmres::new(n, 8);
         let mut plain = vec![0.0; n];
