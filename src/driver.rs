@@ -277,11 +277,13 @@ mod tests {
 
     /// A cheap model: 24 × 4 grid, rigid, isothermal, rough; at 100 rad/s under 1 kN.
     fn model() -> Model {
-        let mut p = Params::default();
-        p.n_theta = 24;
-        p.n_z = 4;
-        p.elastic_on = false;
-        p.thermal_on = false;
+        let p = Params {
+            n_theta: 24,
+            n_z: 4,
+            elastic_on: false,
+            thermal_on: false,
+            ..Params::default()
+        };
         let mut m = Model::new(p).unwrap();
         m.initialize_at_speed(0.0, 1000.0, 100.0).unwrap();
         m
@@ -358,10 +360,12 @@ mod tests {
     }
 
     fn row(time: f64, speed: f64, contact: f64, t_max: f64) -> Row {
-        let mut outputs = Outputs::default();
-        outputs.contact_force = contact;
-        outputs.max_temperature = t_max;
-        outputs.eccentricity_ratio = time;
+        let outputs = Outputs {
+            contact_force: contact,
+            max_temperature: t_max,
+            eccentricity_ratio: time,
+            ..Outputs::default()
+        };
         Row {
             time,
             speed,

@@ -478,9 +478,11 @@ mod tests {
     #[test]
     fn the_probe_saves_back_substitutions_and_nothing_else_changes() {
         let run = |probe: bool| {
-            let mut p = Params::default();
-            p.n_theta = 36;
-            p.n_z = 8;
+            let p = Params {
+                n_theta: 36,
+                n_z: 8,
+                ..Params::default()
+            };
             let mut m = Model::new(p).unwrap();
             m.ws.solver.coupling.probe = probe;
             m.initialize(0.0, 1000.0).unwrap();

@@ -331,9 +331,11 @@ mod tests {
     /// The first 10 ms of the Table 5 start-up, full model on 36 × 8, the heat solves to
     /// `tol`: BiCGSTAB iterations and the outputs at 10 ms.
     fn heat_up(tol: Option<f64>) -> (usize, Outputs) {
-        let mut p = Params::default();
-        p.n_theta = 36;
-        p.n_z = 8;
+        let p = Params {
+            n_theta: 36,
+            n_z: 8,
+            ..Params::default()
+        };
         let mut m = Model::new(p).unwrap();
         if let Some(tol) = tol {
             let link = m.ws.thermal.as_mut().expect("thermal model on");
