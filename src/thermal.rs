@@ -1419,6 +1419,29 @@ mod tests {
         assert!(thin > 359.0 && thick < 351.0, "{thin} {thick}");
     }
 
+    /// `state_sizes` (used to check a restored state without building the model) gives the
+    /// lengths of the model's own initial state: with the journal as long as the bearing, and
+    /// with an overhang of 1e-8 m each side (two more journal rings: the journal's ends).
+    #[test]
+    fn state_sizes_are_those_of_the_models_state() {
+        for extra in [0.0, 2e-8, 2e-3] {
+            let mut p = Params::default();
+            p.n_theta = 12;
+            p.n_z = 4;
+            p.journal_length = p.bearing_width + extra;
+            let g = Grid::new(p.n_theta, p.n_z, p.bearing_radius, p.bearing_width);
+            let m = ThermalModel::new(&p, &g).unwrap();
+            let s = m.initial_state();
+            assert_eq!(
+                state_sizes(&p),
+                [s.shell.len(), s.film.len(), s.journal.len()],
+                "overhang {extra}"
+            );
+            let rings = if extra > 0.0 { p.n_z + 2 } else { p.n_z };
+            assert_eq!(s.journal.len(), p.n_r_journal * rings, "overhang {extra}");
+        }
+    }
+
     /// Two conductances in series (the shell's half-cell and the film's half-layer at the
     /// bore): 1/g = 1/a + 1/b, and 0 when either is 0 (an open circuit).
     #[test]

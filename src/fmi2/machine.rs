@@ -150,11 +150,6 @@ impl Func {
     }
 }
 
-/// Looks a function up by its C name.
-pub fn find(name: &str) -> Option<Func> {
-    FUNCTIONS.iter().copied().find(|f| f.name == name)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
