@@ -971,6 +971,16 @@ mod tests {
         assert_eq!(inst.get("fmi2GetReal", Kind::Real, &[ecc], &mut e2), fmi2OK);
         assert!(e2[0] > e[0] + 1e-3, "{e:?} {e2:?}");
         assert_eq!(inst.model.as_ref().unwrap().film().as_ptr(), buffer);
+        // A parameter changed in initialization mode after the model was built: a new model.
+        let mut inst = in_initialization_mode(4);
+        assert_eq!(inst.get("fmi2GetReal", Kind::Real, &[ecc], &mut e), fmi2OK);
+        let n_z = vars::by_name("grid.n_z").unwrap().vr;
+        assert_eq!(
+            inst.set("fmi2SetInteger", Kind::Integer, &[n_z], &[6.0]),
+            fmi2OK
+        );
+        assert_eq!(inst.exit_initialization_mode(), fmi2OK);
+        assert_eq!(inst.model.as_ref().unwrap().params().n_z, 6);
     }
 
     /// Restoring a state keeps the instance's model when the state's parameters are the same
@@ -992,6 +1002,37 @@ mod tests {
         assert_eq!(b.model.as_ref().unwrap().params().n_z, 4);
         assert_eq!(b.do_step(0.0, 1e-3), fmi2OK);
         assert_eq!(*b.model.as_ref().unwrap().outputs(), stepped);
+    }
+
+    /// A snapshot whose experiment and times are out of order is refused: a stop time that is
+    /// not finite or before the start, a start that is not finite, a time before the start, a
+    /// model time off the FMU's time by more than 1e-9 of the larger (or of 1 s).
+    #[test]
+    fn a_snapshot_with_times_out_of_order_is_refused() {
+        let inst = initialised();
+        let good = inst.snapshot();
+        assert!(Instance::check_snapshot(&good).is_ok());
+        let with = |f: &dyn Fn(&mut Snapshot)| {
+            let mut s = good.clone();
+            f(&mut s);
+            Instance::check_snapshot(&s)
+        };
+        assert!(with(&|s| s.experiment = Some((0.0, Some(f64::INFINITY)))).is_err());
+        assert!(with(&|s| s.experiment = Some((0.0, Some(-1.0)))).is_err());
+        assert!(with(&|s| s.experiment = Some((f64::NAN, None))).is_err());
+        assert!(with(&|s| s.experiment = Some((0.5, None))).is_err());
+        assert!(with(&|s| s.experiment = Some((0.0, Some(0.0)))).is_ok());
+        // At t = 100 s the tolerance is 1e-7 s: 1e-9 s apart is accepted, 1e-6 s refused.
+        let apart = |dt: f64| {
+            with(&|s| {
+                s.time = 100.0;
+                if let Some((_, st)) = &mut s.model {
+                    st.time = 100.0 + dt;
+                }
+            })
+        };
+        assert!(apart(1e-9).is_ok());
+        assert!(apart(1e-6).is_err());
     }
 
     /// The header of a serialized state carries the grid of the model in it, and a state whose
