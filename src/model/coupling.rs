@@ -272,11 +272,7 @@ impl FilmSolver {
             let info = gmres.solve_probed(
                 &mut ctx,
                 |(film, tmp), v, y| coupled_operator(film, shell, dpc, tmp, v, y),
-                |(film, tmp), x| {
-                    total_pressure_response(film, dpc, x, tmp);
-                    let predicted: f64 = tmp.iter().map(|v| v.abs()).sum();
-                    predicted * PROBE_MARGIN <= tol * den
-                },
+                |(film, tmp), x| predicted_change(film, dpc, x, tmp) * PROBE_MARGIN <= tol * den,
                 probe_rtol,
                 resid,
                 step,
@@ -292,9 +288,7 @@ impl FilmSolver {
                 // already the converged one to that tolerance, and the pass that would only
                 // confirm it is saved. The deflection stays the one this pressure was solved
                 // with, so that film, pressure and forces are those of one solve.
-                total_pressure_response(film, dpc, step, tmp);
-                let predicted: f64 = tmp.iter().map(|v| v.abs()).sum();
-                if predicted <= tol * den {
+                if predicted_change(film, dpc, step, tmp) <= tol * den {
                     return Ok((lcp, it as u32 + 1));
                 }
             }
@@ -312,6 +306,14 @@ impl FilmSolver {
             },
         ))
     }
+}
+
+/// Σ|J Δ|: the total pressure change, summed over the cells, that the deflection step `step`
+/// makes to first order (one back-substitution; `tmp` receives J Δ). Compared with
+/// eq. 27's tolerance times Σ|p + p_c| by the early look and by the safeguard.
+fn predicted_change(film: &mut FilmWork, dpc: &[f64], step: &[f64], tmp: &mut [f64]) -> f64 {
+    total_pressure_response(film, dpc, step, tmp);
+    tmp.iter().map(|v| v.abs()).sum()
 }
 
 #[cfg(test)]

@@ -34,7 +34,7 @@ pub(crate) struct ThermalLink {
 /// about √n·1e-9 ≈ 2e-7 of the largest power flow on the default grid; the heat step's own
 /// error control holds its local error to `solver.thermal_atol` = 2e-3 K against a rise of
 /// ~15 K (1e-4), some 500× more. Measured on the 72 × 12 start-up: 31 % fewer BiCGSTAB
-/// iterations (6.8 against 9.9 per solve), the same steps, peak temperature within 1e-8 K.
+/// iterations (6.8 against 9.9 per solve), the same steps, peak temperature within 2e-8 K (1.96e-8 K).
 pub(crate) const HEAT_SOLVE_TOLERANCE: f64 = 1e-9;
 
 impl ThermalLink {
