@@ -37,7 +37,8 @@ def parse(argv=None):
     ap.add_argument("--max-time", type=float, default=None,
                     help="cut every run at this simulated time [s] (smoke runs)")
     ap.add_argument("--full-verification", action="store_true",
-                    help="run the verification cases (Figs. 5-7) for their whole preset duration (hours)")
+                    help="on the fine grid, run the verification cases (Figs. 5-7) for their whole preset "
+                         "duration too (hours; the coarse and default grids always do)")
     ap.add_argument("--no-progress", action="store_true")
     a = ap.parse_args(argv)
     figs = [f.strip() for f in a.only.split(",") if f.strip()] or list(studies.FIGURES)
@@ -46,6 +47,19 @@ def parse(argv=None):
         ap.error(f"unknown figure(s) {', '.join(bad)}; known: {', '.join(studies.FIGURES)}")
     a.figs = figs
     return a
+
+
+def user_args(args):
+    """The arguments as a user gives them to build/reproduce.sh, which adds `--fmu PATH` itself."""
+    out, skip = [], False
+    for x in args:
+        if skip:
+            skip = False
+        elif x == "--fmu":
+            skip = True
+        elif not x.startswith("--fmu="):
+            out.append(x)
+    return out
 
 
 def main(argv=None) -> int:
@@ -102,7 +116,7 @@ def main(argv=None) -> int:
     workers = "scheduler " + a.scheduler if a.scheduler else f"a LocalCluster of {a.workers or 'all'} workers"
     pids = sorted({m.get("worker_pid") for m in metas.values() if m.get("worker_pid") and not m.get("cached")})
     report.write(out / "REPORT.md", data, {
-        "command": "bash build/reproduce.sh " + " ".join(sys.argv[1:] if argv is None else argv),
+        "command": "bash build/reproduce.sh " + " ".join(user_args(sys.argv[1:] if argv is None else argv)),
         "grid": a.grid, "n_runs": len(specs), "n_cached": sum(1 for m in metas.values() if m.get("cached")),
         "workers": workers, "fmu_sha": sha, "max_time": a.max_time})
     n_failed = int((table["status"] != "ok").sum())

@@ -137,3 +137,59 @@ def test_sweep_on_an_existing_cluster_that_shares_no_code_with_the_client(fmu, t
             if p is not None:
                 p.terminate()
                 p.wait(timeout=30)
+
+
+def test_the_kucinschi_row_reads_the_papers_times_from_a_whole_run():
+    """Fig. 6's paper numbers are the maxima at 30 s and 600 s: a run that reached both is read at
+    those communication points (not its overall peak), a shorter run gives its peak and length."""
+    import numpy as np
+    import pandas as pd
+    from paperstudies import report
+
+    t = np.linspace(0.0, 600.0, 601)
+    whole = {"label": "Kucinschi et al.", "spec": {"duration": 600.0},
+             "summary": {"peak_temperature_C": 99.0},
+             "series": pd.DataFrame({"time": t, "max_temperature": 273.15 + 30.0 + t / 100.0})}
+    data = {"fig6": [whole]}
+    assert report.ours("T_kucinschi", data, report.Ctx(data)) == "30.3 degC / 36 degC at 30 s / 600 s"
+    short = {"label": "Kucinschi et al.", "spec": {"duration": 1.0},
+             "summary": {"peak_temperature_C": 30.12},
+             "series": pd.DataFrame({"time": t[:2], "max_temperature": [303.15, 303.27]})}
+    data = {"fig6": [short]}
+    assert report.ours("T_kucinschi", data, report.Ctx(data)) == "30.12 degC after 1 s"
+
+
+def test_the_reports_command_is_the_users_without_the_fmu_path():
+    """build/reproduce.sh passes --fmu itself; the report's command line leaves it out."""
+    import reproduce
+
+    assert reproduce.user_args(["--fmu", "/x/J.fmu", "--grid", "coarse", "--fmu=/y.fmu", "--only", "fig5"]) \
+        == ["--grid", "coarse", "--only", "fig5"]
+
+
+def test_the_verification_cases_run_whole_on_the_coarse_and_default_grids():
+    """Figs. 5-7 run their presets' whole durations (5 s, 600 s, 0.3 s) on the coarse and the
+    default grid; the fine grid cuts them at 0.05 s unless --full-verification is given."""
+    for grid in ("coarse", "default"):
+        s = studies.studies(grid)
+        for fig, case, duration in (("fig5", "prolss-a", 5.0), ("fig6", "kucinschi", 600.0),
+                                    ("fig7", "mokhtar", 0.3)):
+            spec = next(sp for _, sp in s[fig] if sp["case"] == case)
+            assert (spec["duration"], spec["truncated"]) == (duration, False), (grid, spec)
+    fine = studies.studies("fine")["fig6"][0][1]
+    assert (fine["duration"], fine["truncated"]) == (0.05, True)
+    whole = studies.studies("fine", full_verification=True)["fig6"][0][1]
+    assert (whole["duration"], whole["truncated"]) == (600.0, False)
+    smoke = studies.studies("default", max_time=0.004)["fig6"][0][1]
+    assert (smoke["duration"], smoke["truncated"]) == (0.004, True)
+
+
+def test_end_rate_is_the_mean_rise_over_the_last_tenth_of_a_run():
+    import numpy as np
+    import pandas as pd
+    from paperstudies import report
+
+    t = np.linspace(0.0, 10.0, 101)
+    e = {"series": pd.DataFrame({"time": t, "max_temperature": 300.0 + np.where(t < 9.0, 0.0, 2.0 * (t - 9.0))})}
+    assert abs(report.end_rate(e) - 2.0) < 1e-9
+    assert report.end_rate({"series": pd.DataFrame({"time": [0.0], "max_temperature": [300.0]})}) is None

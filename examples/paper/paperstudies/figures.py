@@ -95,13 +95,17 @@ def _profiles_at(ax, entry, field, times, scale, offset=0.0, axis="theta", ylabe
         ax.text(0.5, 0.5, "no profiles recorded", transform=ax.transAxes, ha="center")
 
 
-def fig_verification_temperature(entries, path, title):
+def fig_verification_temperature(entries, path, title, all_times=False):
+    """Bore temperature around the mid-plane at the end of each run, or (``all_times``, as the
+    paper's Fig. 6 shows its one bearing) at every profile time the run reached."""
     fig, ax = plt.subplots(1, 1, figsize=(7, 4.5))
     for e in ok(entries):
         t_end = e["spec"]["duration"]
-        y = profile(e, "temperature", t_end)
-        if y is not None:
-            ax.plot(np.degrees(THETA), y - 273.15, label=f"{e['label']}, t={t_end:g}s")
+        times = [t for t in e["spec"]["profiles_at"] if t <= t_end] if all_times else [t_end]
+        for t in times or [t_end]:
+            y = profile(e, "temperature", t)
+            if y is not None:
+                ax.plot(np.degrees(THETA), y - 273.15, label=f"{e['label']}, t={t:g}s")
     ax.set_xlabel("Circumferential direction(Degree)")
     ax.set_ylabel("Temperature(\u2103)")
     ax.grid(True, alpha=0.3)
@@ -310,7 +314,7 @@ DRAW = {
     "fig5": lambda e, p: fig_verification_temperature(
         e, p, "Fig. 5: circumferential bore temperature, Proelss et al. cases (end of run)"),
     "fig6": lambda e, p: fig_verification_temperature(
-        e, p, "Fig. 6: circumferential bore temperature, Kucinschi et al. bearing (end of run)"),
+        e, p, "Fig. 6: circumferential bore temperature, Kucinschi et al. bearing", all_times=True),
     "fig7": fig7,
     "fig8": fig8,
     "fig9": fig9,

@@ -21,6 +21,8 @@ NUMBERS = [
      "Fig. 5(a) colour-bar maxima of the present results", "T_prolss"),
     ("fig6", "max. temperature, Kucinschi et al. at 30 s / 600 s", "36.0 / 42.8 degC",
      "Fig. 6 colour-bar maxima", "T_kucinschi"),
+    ("fig7", "contact time of the Mokhtar et al. start-up (0 -> 850 rpm in 0.3 s)",
+     "in Fig. 7(b) only, no value in the text", "section 3.1.2", "t_contact_mokhtar"),
 ]
 
 #: Trend statements and conclusions: (id, figure(s), paper's statement, checker name).

@@ -586,10 +586,26 @@ def ours(name, data, c):
         es = _e(data, "fig5")
         return " / ".join(f"{_fmt(_s(e, 'peak_temperature_C'), unit='degC', nd=4)} after {e['spec']['duration']:g} s"
                           for e in es) or "n/a"
+    if name == "t_contact_mokhtar":
+        return " / ".join(
+            f"{_fmt(_s(e, 'lift_off_contact_s'), 1e3, 'ms')} (contact < 1 % of load), "
+            f"{_fmt(_s(e, 'lift_off_lambda3_s'), 1e3, 'ms')} (h_min >= 3 sigma)"
+            for e in _e(data, "fig7")) or "n/a"
     if name == "T_kucinschi":
-        es = _e(data, "fig6")
-        return " / ".join(f"{_fmt(_s(e, 'peak_temperature_C'), unit='degC', nd=4)} after {e['spec']['duration']:g} s"
-                          for e in es) or "n/a"
+        # The paper's numbers are the maxima at 30 s and at 600 s: ours at those times where the
+        # run reached them (the output series at its communication points), else the peak of the
+        # shorter run.
+        out = []
+        for e in _e(data, "fig6"):
+            t = e["series"]["time"].to_numpy()
+            T = e["series"]["max_temperature"].to_numpy() - 273.15
+            at = [(tt, T[np.argmin(np.abs(t - tt))]) for tt in (30.0, 600.0) if t[-1] >= tt - 1e-9]
+            if at:
+                out.append(" / ".join(_fmt(x, unit="degC", nd=4) for _, x in at)
+                           + " at " + " / ".join(f"{tt:g} s" for tt, _ in at))
+            else:
+                out.append(f"{_fmt(_s(e, 'peak_temperature_C'), unit='degC', nd=4)} after {e['spec']['duration']:g} s")
+        return " / ".join(out) or "n/a"
     return "n/a"
 
 
@@ -642,6 +658,15 @@ def write(path, data, meta):
             e = trunc[0]
             L += [f"The preset runs {load_duration(e)} s; this sweep simulated {e['spec']['duration']:g} s of it "
                   f"(`--full-verification` runs the whole). " + cost_line(trunc), ""]
+        elif f in ("fig5", "fig6", "fig7") and _e(data, f):
+            L += [f"Each run simulated its preset's whole duration. "
+                  + cost_line(_e(data, f)), ""]
+        if f in ("fig5", "fig6") and _e(data, f):
+            L += ["Rise of the maximum temperature over the last 10 % of each run (the paper's values "
+                  "are colour-bar maxima at its times; where a run ends still heating, the assumed run "
+                  "length and speed of the preset weigh on the comparison): "
+                  + "; ".join(f"{e['label']}: {_fmt(end_rate(e), unit='K/s')} at {e['spec']['duration']:g} s"
+                              for e in _e(data, f)) + ".", ""]
         rows = [n for n in paper.NUMBERS if n[0] == f]
         if rows:
             L += ["| quantity | paper | where stated | ours |", "|---|---|---|---|"]
@@ -674,17 +699,29 @@ def write(path, data, meta):
     path.write_text("\n".join(L) + "\n")
 
 
+def end_rate(e):
+    """Mean rate of change of the maximum temperature over the last 10 % of a run [K/s]."""
+    t = e["series"]["time"].to_numpy()
+    T = e["series"]["max_temperature"].to_numpy()
+    if len(t) < 2 or t[-1] <= t[0]:
+        return None
+    i = int(np.searchsorted(t, t[-1] - 0.1 * (t[-1] - t[0])))
+    i = min(i, len(t) - 2)
+    return float((T[-1] - T[i]) / (t[-1] - t[i]))
+
+
 def load_duration(e):
     return studies.load_case(e["spec"]["case"])["run"]["duration"]
 
 
 def cost_line(entries):
-    rates = {}
+    rates, walls = {}, {}
     for e in entries:
         m = e.get("meta") or {}
         w, s = m.get("wall_time_s"), (e.get("summary") or {}).get("simulated_s")
         if w and s:
             rates.setdefault(e["spec"]["case"], []).append(w / s)
+            walls.setdefault(e["spec"]["case"], []).append(w)
     if not rates:
         return ""
     parts = []
@@ -694,6 +731,8 @@ def cost_line(entries):
         part = f"{case}: {rate:.3g} s of wall time per simulated second on this grid"
         if any(e["spec"].get("truncated") for e in entries if e["spec"]["case"] == case):
             part += f" (the preset's {full:g} s would take about {rate * full / 3600:.2g} h per run)"
+        else:
+            part += f" ({float(np.median(walls[case])) / 60:.3g} min of wall time per run)"
         parts.append(part)
     return ("Measured (wall time of the worker, so it grows with whatever else the machine runs): "
             + "; ".join(parts) + ".")

@@ -26,10 +26,11 @@ GRIDS = {
     "fine": {"grid.n_theta": 288, "grid.n_z": 48},
 }
 
-#: Simulated time of the verification runs whose preset duration (seconds to minutes of a
-#: bearing 4-8 times the Table 5 size) is out of reach at the current model speed; the full
-#: durations run with --full-verification.
-VERIFY_TIME = {"coarse": 1.0, "default": 0.2, "fine": 0.05}
+#: Simulated time of the verification runs (None: the preset's whole duration, 0.3 s to 600 s).
+#: On the coarse and the default grid they run whole (their measured cost: README, "The paper's
+#: studies through the FMU"); on the fine grid (four times the default grid's cells) they are
+#: cut at 0.05 s unless --full-verification is given.
+VERIFY_TIME = {"coarse": None, "default": None, "fine": 0.05}
 
 #: Profile times of every Table 5 run [s]: Figs. 9-11 (1, 6, 12, 24, 36, 48, 70, 73 ms) and
 #: Fig. 17 (10, 20, 30 ms).
