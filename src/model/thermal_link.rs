@@ -366,6 +366,9 @@ mod tests {
         let (it_loose, o_loose) = heat_up(None);
         let (it_tight, o_tight) = heat_up(Some(crate::thermal::SOLVER_TOLERANCE));
         eprintln!("BiCGSTAB iterations: {it_loose} at 1e-9, {it_tight} at 1e-12");
+        // The counts are sums over the run's heat solves (measured 404 and 538): a count that
+        // stayed 0 would make the comparison vacuous.
+        assert!(it_loose >= 50, "{it_loose}");
         assert!(10 * it_loose <= 8 * it_tight, "{it_loose} vs {it_tight}");
         assert!((o_loose.max_temperature - o_tight.max_temperature).abs() < 1e-6);
         assert!((o_loose.contact_force - o_tight.contact_force).abs() < 1e-6 * 1000.0);
