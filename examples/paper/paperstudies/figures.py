@@ -101,8 +101,9 @@ def fig_verification_temperature(entries, path, title, all_times=False):
     fig, ax = plt.subplots(1, 1, figsize=(7, 4.5))
     for e in ok(entries):
         t_end = e["spec"]["duration"]
+        # The verification specs record a profile at their end (studies.spec, extra_profile_end).
         times = [t for t in e["spec"]["profiles_at"] if t <= t_end] if all_times else [t_end]
-        for t in times or [t_end]:
+        for t in times:
             y = profile(e, "temperature", t)
             if y is not None:
                 ax.plot(np.degrees(THETA), y - 273.15, label=f"{e['label']}, t={t:g}s")

@@ -599,7 +599,7 @@ def ours(name, data, c):
         for e in _e(data, "fig6"):
             t = e["series"]["time"].to_numpy()
             T = e["series"]["max_temperature"].to_numpy() - 273.15
-            at = [(tt, T[np.argmin(np.abs(t - tt))]) for tt in (30.0, 600.0) if t[-1] >= tt - 1e-9]
+            at = [(tt, x) for tt in (30.0, 600.0) if (x := analysis._at(t, T, tt)) is not None]
             if at:
                 out.append(" / ".join(_fmt(x, unit="degC", nd=4) for _, x in at)
                            + " at " + " / ".join(f"{tt:g} s" for tt, _ in at))
