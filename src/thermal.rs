@@ -69,7 +69,10 @@
 //! to the receiving row's diagonal, row diagonally dominant). Each step solves for the increment
 //! A ΔT = b − A Tⁿ (its right side is the power imbalance in W, so the solver tolerance is an
 //! energy tolerance) by BiCGSTAB preconditioned with ILU(0) on the same pattern
-//! ([`SOLVER_TOLERANCE`]); no allocation after construction. If it does not converge within
+//! ([`SOLVER_TOLERANCE`]); long steps (from [`TWO_LEVEL_STEP`], or after
+//! [`TWO_LEVEL_AFTER`] iterations of ILU(0) alone) with a two-level preconditioner, a coarse
+//! correction on aggregates of cells ([`AGGREGATE`]) before the ILU(0) (`krylov.rs`); no
+//! allocation after construction. If it does not converge within
 //! [`SOLVER_MAX_ITERATIONS`], faer's sparse LU (COLAMD, symbolic analysis once, built on first
 //! use) solves the step instead ([`ThermalModel::solver_stats`] counts such steps). The direct
 //! LU alone was measured at ≈370 ms per refactorisation at the default grid (3D fill), against a
@@ -93,6 +96,7 @@ mod lu;
 use crate::grid::Grid;
 use crate::params::Params;
 use krylov::Krylov;
+pub use krylov::TWO_LEVEL_AFTER;
 use lu::LuSolver;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
@@ -264,7 +268,45 @@ struct Geom {
     hole: Vec<bool>,
 }
 
+/// Cells per aggregate of the two-level preconditioner along θ and z: blocks of 4 × 4 columns
+/// (all shell and film layers of those columns in one aggregate), the journal by blocks of 4
+/// rows (all its radial layers, with the journal-surface nodes of those rows). Measured on a
+/// long step (0.36 s) at the default grid: 57 iterations with ILU(0) alone, 17 with these
+/// aggregates (222 of them), 22 with 8 × 4, 16 with 2 × 2 (876 aggregates: a dearer dense LU).
+const AGGREGATE: usize = 4;
+
+/// Steps at least this long [s] use the two-level preconditioner from their first iteration;
+/// shorter ones start with ILU(0) alone and switch after [`krylov::TWO_LEVEL_AFTER`]
+/// iterations. Measured at the default grid (iterations to 1e-9 from a zero start, ILU(0) alone
+/// → two-level throughout): 15 → 10 at 15 ms, 22 → 11 at 40 ms, 57 → 17 at 0.36 s; a two-level
+/// iteration costs about 1.5 ILU(0) iterations, so the two break even near 15–40 ms. Only the
+/// work depends on it: the result is the same to the solver tolerance.
+pub const TWO_LEVEL_STEP: f64 = 0.05;
+
 impl Geom {
+    /// Aggregate of each unknown for the two-level preconditioner ([`AGGREGATE`]).
+    fn aggregates(&self) -> Vec<usize> {
+        let (nt, nz) = (self.nt, self.nz);
+        let ntb = nt.div_ceil(AGGREGATE);
+        let nzb = nz.div_ceil(AGGREGATE);
+        let column = |i: usize, k: usize| i / AGGREGATE + ntb * (k / AGGREGATE);
+        let mut agg = vec![0; self.n];
+        for (c, a) in agg[..self.n_shell + self.n_film].iter_mut().enumerate() {
+            let ik = c % (nt * nz);
+            *a = column(ik % nt, ik / nt);
+        }
+        let base = ntb * nzb;
+        // journal cell kj + n_zj j: bore row kj − joff (the overhang cells with the end rows)
+        let js = self.n_shell + self.n_film;
+        for (c, a) in agg[js..js + self.n_journal].iter_mut().enumerate() {
+            let k = (c % self.nzj).saturating_sub(self.joff).min(nz - 1);
+            *a = base + k / AGGREGATE;
+        }
+        for k in 0..nz {
+            agg[self.surf(k)] = base + k / AGGREGATE;
+        }
+        agg
+    }
     #[inline]
     fn shell(&self, i: usize, k: usize, l: usize) -> usize {
         i + self.nt * (k + self.nz * l)
@@ -353,6 +395,10 @@ pub struct SolverStats {
     pub iterations: usize,
     /// Steps that needed the direct LU fallback.
     pub lu_fallbacks: usize,
+    /// Steps whose solve switched to the two-level preconditioner.
+    pub two_level_steps: usize,
+    /// BiCGSTAB iterations with the two-level preconditioner, summed over the steps.
+    pub two_level_iterations: usize,
 }
 
 /// Receives the stamped entries (row, col, value) of A.
@@ -864,7 +910,8 @@ impl ThermalModel {
                 .expect("entry in pattern")
         };
         let slots = pairs.iter().map(|&(r, c)| pos(r, c)).collect();
-        let krylov = Krylov::new(&row_ptr, &col_idx)?;
+        let mut krylov = Krylov::new(&row_ptr, &col_idx)?;
+        krylov.set_aggregates(g.aggregates())?;
         let n = g.n;
         let nnz = col_idx.len();
         let mut model = ThermalModel {
@@ -1143,7 +1190,7 @@ impl ThermalModel {
         self.prepare(film);
         self.write_matrix(dt);
         self.initial_increment(guess);
-        self.solve_increment()?;
+        self.solve_increment(dt)?;
         // T = T_old + ΔT
         for (r, (&d, &to)) in self
             .w
@@ -1218,7 +1265,7 @@ impl ThermalModel {
 
     /// Solves A ΔT = b − A T_old for the increment (BiCGSTAB/ILU(0) from the increment in
     /// `delta`, direct LU if that fails).
-    fn solve_increment(&mut self) -> Result<(), String> {
+    fn solve_increment(&mut self, dt: f64) -> Result<(), String> {
         let (rp, ci, a) = (&self.row_ptr, &self.col_idx, &self.values);
         // b − A T_old, in place in rhs
         for (i, r) in self.w.rhs.iter_mut().enumerate() {
@@ -1236,11 +1283,16 @@ impl ThermalModel {
                     &mut self.delta,
                     self.tolerance,
                     SOLVER_MAX_ITERATIONS,
+                    dt >= TWO_LEVEL_STEP,
                 )
             })
             .is_ok();
         self.stats.last_iterations = self.krylov.iterations;
         self.stats.iterations += self.krylov.iterations;
+        if self.krylov.two_level_iterations > 0 {
+            self.stats.two_level_steps += 1;
+            self.stats.two_level_iterations += self.krylov.two_level_iterations;
+        }
         self.stats.last_residual = self.krylov.residual;
         if !krylov_ok {
             self.stats.lu_fallbacks += 1;
@@ -1270,6 +1322,12 @@ impl ThermalModel {
         }
         self.tolerance = tol;
         Ok(())
+    }
+
+    /// The two-level preconditioner of long steps on (the default) or off (ILU(0) alone); the
+    /// result is the same to the solver tolerance either way.
+    pub fn set_two_level(&mut self, on: bool) {
+        self.krylov.two_level = on;
     }
 
     /// Linear-solver statistics.

@@ -395,12 +395,18 @@ fn step_does_not_allocate_after_construction() {
     let mut s = m.initial_state();
     let mut mean = vec![0.0; g.len()];
     let before = allocations();
-    for _ in 0..5 {
-        m.step(&mut s, &f.input(), 1e-3).unwrap();
+    // short steps (ILU(0) alone) and long ones (the two-level preconditioner's coarse level)
+    for dt in [1e-3, 1e-3, 1e-3, 0.5, 0.5] {
+        m.step(&mut s, &f.input(), dt).unwrap();
         m.film_mean_temperature(&s, &mut mean);
     }
     let n = allocations() - before;
     assert_eq!(n, 0, "{n} allocations in 5 steps");
+    assert_eq!(
+        m.solver_stats().two_level_steps,
+        2,
+        "the long steps' coarse level ran"
+    );
 }
 
 // ---------------------------------------------------------------- initial guess of the solve
@@ -446,6 +452,90 @@ fn the_initial_guess_saves_iterations_and_not_accuracy() {
             .fold(0.0, f64::max);
         assert!(d <= 1e-9, "fields differ by {d:e} K");
     }
+}
+
+// ---------------------------------------------------------------- two-level preconditioner
+
+/// One step of `dt` from `start` (default grid, the loaded film at 1000 rpm) with the two-level
+/// preconditioner on or off: the field, the iterations and the two-level iterations.
+fn step_two_level(
+    m: &mut ThermalModel,
+    start: &ThermalState,
+    f: &Film,
+    dt: f64,
+    on: bool,
+) -> (ThermalState, usize, usize) {
+    m.set_two_level(on);
+    let before = m.solver_stats().two_level_iterations;
+    let mut t = start.clone();
+    m.step(&mut t, &f.input(), dt).unwrap();
+    let st = m.solver_stats();
+    (t, st.last_iterations, st.two_level_iterations - before)
+}
+
+fn max_difference(a: &ThermalState, b: &ThermalState) -> f64 {
+    [
+        (&a.shell, &b.shell),
+        (&a.film, &b.film),
+        (&a.journal, &b.journal),
+    ]
+    .iter()
+    .flat_map(|(x, y)| x.iter().zip(y.iter()).map(|(p, q)| (p - q).abs()))
+    .fold(0.0, f64::max)
+}
+
+/// The two-level preconditioner (coarse correction by aggregates, then ILU(0)) cuts the
+/// iterations of a long step and not its accuracy; a short step that ILU(0) alone solves within
+/// TWO_LEVEL_AFTER iterations is solved exactly as without it; a medium one (below
+/// TWO_LEVEL_STEP) that needs more switches to it after TWO_LEVEL_AFTER iterations. Default
+/// grid, loaded film at 1000 rpm, from the field after 50 ms of 1 ms steps. Measured: 0.5 s
+/// step 96 → 22 iterations (bound: at most half); 30 ms step 27 → 20 (12 + 8). Both solves
+/// stop at the solver tolerance (1e-12 of the step's power imbalance), so the fields agree far
+/// below the bound 1e-6 K.
+#[test]
+fn long_steps_converge_in_fewer_iterations_with_the_two_level_preconditioner() {
+    use journal_bearing::thermal::TWO_LEVEL_STEP;
+    let p = Params::default();
+    let (g, mut m) = setup(&p);
+    let f = Film::loaded(&p, &g, u_1000rpm(&p), 5e5);
+    let mut start = m.initial_state();
+    for _ in 0..50 {
+        m.step(&mut start, &f.input(), 1e-3).unwrap();
+    }
+    // long: two-level from the first iteration
+    let long = 0.5;
+    assert!(long >= TWO_LEVEL_STEP);
+    let (t_on, it_on, tl_on) = step_two_level(&mut m, &start, &f, long, true);
+    let (t_off, it_off, tl_off) = step_two_level(&mut m, &start, &f, long, false);
+    eprintln!("0.5 s step: {it_off} iterations with ILU(0) alone, {it_on} two-level ({tl_on})");
+    assert_eq!((tl_on, tl_off), (it_on, 0));
+    assert!(2 * it_on <= it_off, "{it_on} against {it_off}");
+    let d = max_difference(&t_on, &t_off);
+    assert!(d <= 1e-6, "fields differ by {d:e} K");
+    // short: ILU(0) alone converges before the switch; bit-identical either way
+    let (s_on, it_s, tl_s) = step_two_level(&mut m, &start, &f, 1e-3, true);
+    let (s_off, it_s_off, _) = step_two_level(&mut m, &start, &f, 1e-3, false);
+    eprintln!("1 ms step: {it_s} iterations");
+    assert_eq!((tl_s, it_s), (0, it_s_off));
+    assert!(it_s <= journal_bearing::thermal::TWO_LEVEL_AFTER);
+    assert_eq!(s_on, s_off);
+    // medium: ILU(0) alone for TWO_LEVEL_AFTER iterations, then the two-level form
+    let dt = 0.03;
+    assert!(dt < TWO_LEVEL_STEP, "a medium step");
+    let (m_on, it_m, tl_m) = step_two_level(&mut m, &start, &f, dt, true);
+    let (m_off, it_m_off, _) = step_two_level(&mut m, &start, &f, dt, false);
+    eprintln!("30 ms step: {it_m_off} iterations with ILU(0) alone, {it_m} ({tl_m} two-level)");
+    assert!(
+        it_m_off > journal_bearing::thermal::TWO_LEVEL_AFTER,
+        "{it_m_off}"
+    );
+    assert_eq!(it_m - tl_m, journal_bearing::thermal::TWO_LEVEL_AFTER);
+    assert!(
+        tl_m > 0 && it_m <= it_m_off,
+        "{it_m} ({tl_m}) against {it_m_off}"
+    );
+    let d = max_difference(&m_on, &m_off);
+    assert!(d <= 1e-6, "fields differ by {d:e} K");
 }
 
 // ---------------------------------------------------------------- input checks

@@ -9,12 +9,133 @@
 //! iterations at the mechanical time steps of the coupled model (capacity-dominated diagonal)
 //! and in tens of iterations even at the steady limit dt → ∞.
 //!
+//! At long steps (tens of ms and more: the heat-up after a start-up) ILU(0) alone is slow:
+//! the error that survives it is smooth over many cells, and the iteration count grows with the
+//! step (measured at the default grid, 144 × 24: 10 iterations to 1e-9 at a 0.4 ms step, 22 at
+//! 40 ms, 57 at 0.36 s). A two-level preconditioner removes that part: a coarse correction by
+//! aggregation (each unknown belongs to one aggregate, a block of neighbouring cells; the
+//! coarse matrix is A_c = Rᵀ A R with R the aggregates' indicator vectors, solved by a dense
+//! LU) followed by ILU(0) on the residual it leaves (multiplicative: M⁻¹r = e + ILU⁻¹(r − A e),
+//! e = R A_c⁻¹ Rᵀ r). It costs one more matrix–vector product per application, so a solve
+//! starts with ILU(0) alone and switches to the two-level form (restarting BiCGSTAB from its
+//! iterate) only if it has not converged within [`TWO_LEVEL_AFTER`] iterations: the short
+//! steps of a start-up, which converge before that, are solved exactly as without it.
+//!
 //! The thermal model falls back to the direct LU if this solve does not converge.
 #![forbid(unsafe_code)]
 // index-heavy sparse kernels: explicit index loops read clearer than zipped iterators
 #![allow(clippy::needless_range_loop)]
 
-/// ILU(0) factor + BiCGSTAB work vectors for one pattern (rows sorted, diagonal present).
+/// Iterations of ILU(0) alone after which a solve switches to the two-level preconditioner.
+/// Above the 9–12 iterations the default grid's start-up steps need (so those are unchanged);
+/// by 12 iterations ILU(0) alone has reduced the residual of a long step by about 1e-2, and
+/// the two-level form (about 1.5 times the work per iteration) converges in some 15 more.
+pub const TWO_LEVEL_AFTER: usize = 12;
+
+/// The coarse level: aggregates, A_c and its LU, work vectors.
+///
+/// A_c's LU is Gaussian elimination without pivoting, written out here: A is an M-matrix with
+/// non-negative row sums and a capacity on the diagonal of every aggregate, so A_c = Rᵀ A R is
+/// one too (off-diagonals ≤ 0, each row sum the sum of its aggregate's row sums of A) and
+/// strictly row diagonally dominant, for which elimination without pivoting is stable (its
+/// Schur complements stay so). faer's dense LU would do it with pivoting, but its blocked
+/// update allocates a thread-local packing buffer on first use, which a heat step must not
+/// do (no allocation once initialised).
+struct Coarse {
+    /// Aggregate of each unknown.
+    agg: Vec<usize>,
+    nc: usize,
+    /// A_c row-major, then its LU factors in place (L unit lower, U upper).
+    lu: Vec<f64>,
+    /// Coarse right side / solution.
+    rc: Vec<f64>,
+    /// The coarse correction prolonged (n) and A times it (n).
+    e: Vec<f64>,
+    w: Vec<f64>,
+    /// A_c is factorised for the current values.
+    ready: bool,
+}
+
+impl Coarse {
+    fn new(agg: Vec<usize>) -> Result<Coarse, String> {
+        let nc = agg.iter().max().map_or(0, |m| m + 1);
+        let mut size = vec![0usize; nc];
+        for &g in &agg {
+            size[g] += 1;
+        }
+        if let Some(g) = size.iter().position(|&s| s == 0) {
+            return Err(format!(
+                "two-level preconditioner: aggregate {g} has no unknowns"
+            ));
+        }
+        let n = agg.len();
+        Ok(Coarse {
+            agg,
+            nc,
+            lu: vec![0.0; nc * nc],
+            rc: vec![0.0; nc],
+            e: vec![0.0; n],
+            w: vec![0.0; n],
+            ready: false,
+        })
+    }
+
+    /// A_c = Rᵀ A R for the values `a` of the pattern (rp, ci), factorised.
+    fn factorize(&mut self, a: &[f64], rp: &[usize], ci: &[usize]) -> Result<(), String> {
+        let nc = self.nc;
+        let m = &mut self.lu;
+        m.fill(0.0);
+        for i in 0..self.agg.len() {
+            let row = self.agg[i] * nc;
+            for q in rp[i]..rp[i + 1] {
+                m[row + self.agg[ci[q]]] += a[q];
+            }
+        }
+        for k in 0..nc {
+            let d = m[k * nc + k];
+            if !(d.is_finite() && d > 0.0) {
+                return Err(format!("two-level preconditioner: coarse pivot {d} at {k}"));
+            }
+            for i in k + 1..nc {
+                let l = m[i * nc + k] / d;
+                if l == 0.0 {
+                    continue;
+                }
+                m[i * nc + k] = l;
+                let (upper, lower) = m.split_at_mut(i * nc);
+                let uk = &upper[k * nc + k + 1..k * nc + nc];
+                for (x, u) in lower[k + 1..nc].iter_mut().zip(uk) {
+                    *x -= l * u;
+                }
+            }
+        }
+        self.ready = true;
+        Ok(())
+    }
+
+    /// e = R A_c⁻¹ Rᵀ r into `self.e`.
+    fn correction(&mut self, r: &[f64]) {
+        let (nc, m, y) = (self.nc, &self.lu, &mut self.rc);
+        y.fill(0.0);
+        for (i, &ri) in r.iter().enumerate() {
+            y[self.agg[i]] += ri;
+        }
+        for i in 0..nc {
+            let s: f64 = (0..i).map(|j| m[i * nc + j] * y[j]).sum();
+            y[i] -= s;
+        }
+        for i in (0..nc).rev() {
+            let s: f64 = (i + 1..nc).map(|j| m[i * nc + j] * y[j]).sum();
+            y[i] = (y[i] - s) / m[i * nc + i];
+        }
+        for (e, &g) in self.e.iter_mut().zip(&self.agg) {
+            *e = y[g];
+        }
+    }
+}
+
+/// ILU(0) factor + BiCGSTAB work vectors for one pattern (rows sorted, diagonal present), and
+/// optionally the coarse level of the two-level preconditioner.
 pub struct Krylov {
     n: usize,
     row_ptr: Vec<usize>,
@@ -30,8 +151,14 @@ pub struct Krylov {
     t: Vec<f64>,
     y: Vec<f64>,
     z: Vec<f64>,
-    /// Iterations of the last solve.
+    coarse: Option<Coarse>,
+    /// Switch to the two-level preconditioner after [`TWO_LEVEL_AFTER`] iterations (when
+    /// aggregates are set); off: ILU(0) alone throughout.
+    pub two_level: bool,
+    /// Iterations of the last solve (both levels).
     pub iterations: usize,
+    /// Of them, with the two-level preconditioner.
+    pub two_level_iterations: usize,
     /// Relative residual ‖b − Ax‖/‖b‖ of the last solve.
     pub residual: f64,
 }
@@ -69,13 +196,33 @@ impl Krylov {
             t: z(),
             y: z(),
             z: z(),
+            coarse: None,
+            two_level: true,
             iterations: 0,
+            two_level_iterations: 0,
             residual: 0.0,
         })
     }
 
+    /// The aggregates of the two-level preconditioner: `agg[i]` for each unknown, numbered
+    /// 0.. with none empty.
+    pub fn set_aggregates(&mut self, agg: Vec<usize>) -> Result<(), String> {
+        if agg.len() != self.n {
+            return Err(format!(
+                "two-level preconditioner: {} aggregate indices for {} unknowns",
+                agg.len(),
+                self.n
+            ));
+        }
+        self.coarse = Some(Coarse::new(agg)?);
+        Ok(())
+    }
+
     /// ILU(0) of the matrix with values `a` (row-major, the pattern's order).
     pub fn factorize(&mut self, a: &[f64]) -> Result<(), String> {
+        if let Some(c) = self.coarse.as_mut() {
+            c.ready = false;
+        }
         self.ilu.copy_from_slice(a);
         let (rp, ci) = (&self.row_ptr, &self.col_idx);
         for i in 0..self.n {
@@ -130,6 +277,33 @@ impl Krylov {
         }
     }
 
+    /// M⁻¹ x in place: ILU(0), or with `coarse` the two-level form e + ILU⁻¹(x − A e).
+    #[allow(clippy::too_many_arguments)]
+    fn apply(
+        ilu: &[f64],
+        rp: &[usize],
+        ci: &[usize],
+        diag: &[usize],
+        a: &[f64],
+        coarse: Option<&mut Coarse>,
+        x: &mut [f64],
+    ) {
+        match coarse {
+            None => Self::precondition(ilu, rp, ci, diag, x),
+            Some(c) => {
+                c.correction(x);
+                Self::matvec(a, rp, ci, &c.e, &mut c.w);
+                for (x, w) in x.iter_mut().zip(&c.w) {
+                    *x -= w;
+                }
+                Self::precondition(ilu, rp, ci, diag, x);
+                for (x, e) in x.iter_mut().zip(&c.e) {
+                    *x += e;
+                }
+            }
+        }
+    }
+
     /// Solves A x = b (x: initial guess on entry, solution on exit) to ‖b − Ax‖ ≤ tol·‖b‖.
     /// Returns Err with the iteration count and the residual reached if it does not converge.
     pub fn solve(
@@ -139,15 +313,61 @@ impl Krylov {
         x: &mut [f64],
         tol: f64,
         max_iter: usize,
+        long_step: bool,
     ) -> Result<(), String> {
-        let (rp, ci) = (&self.row_ptr[..], &self.col_idx[..]);
         let bn = dot(b, b).sqrt();
         self.iterations = 0;
+        self.two_level_iterations = 0;
         if bn == 0.0 {
             x.iter_mut().for_each(|v| *v = 0.0);
             self.residual = 0.0;
             return Ok(());
         }
+        let two_level = self.two_level && self.coarse.is_some();
+        let first = match (two_level, long_step) {
+            (false, _) => max_iter,
+            (true, false) => max_iter.min(TWO_LEVEL_AFTER),
+            (true, true) => 0,
+        };
+        let mut rn = if first > 0 {
+            self.bicgstab(a, b, x, tol * bn, first, false)
+        } else {
+            f64::INFINITY
+        };
+        if rn > tol * bn && two_level && self.iterations < max_iter {
+            let (rp, ci) = (&self.row_ptr[..], &self.col_idx[..]);
+            let c = self.coarse.as_mut().expect("two-level: aggregates set");
+            if !c.ready {
+                c.factorize(a, rp, ci)?;
+            }
+            let before = self.iterations;
+            rn = self.bicgstab(a, b, x, tol * bn, max_iter - before, true);
+            self.two_level_iterations = self.iterations - before;
+        }
+        self.residual = rn / bn;
+        if rn <= tol * bn {
+            return Ok(());
+        }
+        Err(format!(
+            "BiCGSTAB/ILU(0) did not converge: relative residual {:.3e} after {} iterations \
+             (tolerance {tol:e})",
+            rn / bn,
+            self.iterations
+        ))
+    }
+
+    /// Right-preconditioned BiCGSTAB from `x` until ‖r‖ ≤ `atol` or `max_iter` more
+    /// iterations (added to `self.iterations`) or a breakdown; returns ‖r‖ (of the recursion).
+    fn bicgstab(
+        &mut self,
+        a: &[f64],
+        b: &[f64],
+        x: &mut [f64],
+        atol: f64,
+        max_iter: usize,
+        two_level: bool,
+    ) -> f64 {
+        let (rp, ci) = (&self.row_ptr[..], &self.col_idx[..]);
         Self::matvec(a, rp, ci, x, &mut self.r);
         for (r, bi) in self.r.iter_mut().zip(b) {
             *r = bi - *r;
@@ -157,11 +377,12 @@ impl Krylov {
         self.v.iter_mut().for_each(|v| *v = 0.0);
         let (mut rho, mut alpha, mut omega) = (1.0f64, 1.0f64, 1.0f64);
         let mut rn = dot(&self.r, &self.r).sqrt();
-        while self.iterations < max_iter {
-            if rn <= tol * bn {
-                self.residual = rn / bn;
-                return Ok(());
+        let mut it = 0;
+        while it < max_iter {
+            if rn <= atol {
+                break;
             }
+            it += 1;
             self.iterations += 1;
             let rho_new = dot(&self.r0, &self.r);
             if rho_new == 0.0 || omega == 0.0 {
@@ -173,7 +394,12 @@ impl Krylov {
                 self.p[i] = self.r[i] + beta * (self.p[i] - omega * self.v[i]);
             }
             self.y.copy_from_slice(&self.p);
-            Self::precondition(&self.ilu, rp, ci, &self.diag, &mut self.y);
+            let c = if two_level {
+                self.coarse.as_mut()
+            } else {
+                None
+            };
+            Self::apply(&self.ilu, rp, ci, &self.diag, a, c, &mut self.y);
             Self::matvec(a, rp, ci, &self.y, &mut self.v);
             let r0v = dot(&self.r0, &self.v);
             if r0v == 0.0 {
@@ -184,7 +410,7 @@ impl Krylov {
                 self.s[i] = self.r[i] - alpha * self.v[i];
             }
             let sn = dot(&self.s, &self.s).sqrt();
-            if sn <= tol * bn {
+            if sn <= atol {
                 for i in 0..self.n {
                     x[i] += alpha * self.y[i];
                 }
@@ -193,7 +419,12 @@ impl Krylov {
                 continue;
             }
             self.z.copy_from_slice(&self.s);
-            Self::precondition(&self.ilu, rp, ci, &self.diag, &mut self.z);
+            let c = if two_level {
+                self.coarse.as_mut()
+            } else {
+                None
+            };
+            Self::apply(&self.ilu, rp, ci, &self.diag, a, c, &mut self.z);
             Self::matvec(a, rp, ci, &self.z, &mut self.t);
             let tt = dot(&self.t, &self.t);
             omega = if tt > 0.0 {
@@ -207,22 +438,128 @@ impl Krylov {
             }
             rn = dot(&self.r, &self.r).sqrt();
         }
-        self.residual = rn / bn;
-        if rn <= tol * bn {
-            return Ok(());
-        }
-        Err(format!(
-            "BiCGSTAB/ILU(0) did not converge: relative residual {:.3e} after {} iterations \
-             (tolerance {tol:e})",
-            rn / bn,
-            self.iterations
-        ))
+        rn
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// 2-D diffusion on an n × n grid with a small capacity c on the diagonal (a long heat
+    /// step), 5-point stencil, as CSR with sorted columns; aggregates of 4 × 4 cells.
+    fn diffusion(n: usize, c: f64) -> (Vec<usize>, Vec<usize>, Vec<f64>, Vec<usize>) {
+        let (mut rp, mut ci, mut a) = (vec![0], Vec::new(), Vec::new());
+        for j in 0..n {
+            for i in 0..n {
+                let mut row = vec![(i + n * j, 4.0 + c)];
+                if i > 0 {
+                    row.push((i - 1 + n * j, -1.0));
+                }
+                if i + 1 < n {
+                    row.push((i + 1 + n * j, -1.0));
+                }
+                if j > 0 {
+                    row.push((i + n * (j - 1), -1.0));
+                }
+                if j + 1 < n {
+                    row.push((i + n * (j + 1), -1.0));
+                }
+                row.sort_by_key(|e| e.0);
+                for (col, v) in row {
+                    ci.push(col);
+                    a.push(v);
+                }
+                rp.push(ci.len());
+            }
+        }
+        let nb = n.div_ceil(4);
+        let agg = (0..n * n)
+            .map(|q| (q % n) / 4 + nb * ((q / n) / 4))
+            .collect();
+        (rp, ci, a, agg)
+    }
+
+    /// The coarse level is exact on its own space: for r = A R y (y one value per aggregate)
+    /// the correction R A_c⁻¹ Rᵀ r is R y, which checks A_c's assembly and its LU (to round-off
+    /// of a 64-unknown elimination, 1e-12).
+    #[test]
+    fn the_coarse_correction_is_exact_on_the_aggregates() {
+        let n = 32;
+        let (rp, ci, a, agg) = diffusion(n, 1e-2);
+        let mut c = Coarse::new(agg.clone()).unwrap();
+        c.factorize(&a, &rp, &ci).unwrap();
+        let y: Vec<f64> = (0..c.nc).map(|g| 1.0 + (g as f64 * 0.7).sin()).collect();
+        let ry: Vec<f64> = agg.iter().map(|&g| y[g]).collect();
+        let mut r = vec![0.0; n * n];
+        Krylov::matvec(&a, &rp, &ci, &ry, &mut r);
+        c.correction(&r);
+        for i in 0..n * n {
+            assert!(
+                (c.e[i] - ry[i]).abs() < 1e-12,
+                "{i}: {} vs {}",
+                c.e[i],
+                ry[i]
+            );
+        }
+    }
+
+    /// A long step (capacity 1e-3 of the conduction): ILU(0) alone needs many iterations, the
+    /// two-level form far fewer (measured 43 → 11; bound: at most half), and a solve that switches
+    /// after TWO_LEVEL_AFTER iterations in between (21: 12 + 9), all to the solution.
+    #[test]
+    fn the_two_level_preconditioner_cuts_the_iterations_of_a_long_step() {
+        let n = 48;
+        let (rp, ci, a, agg) = diffusion(n, 1e-3);
+        let xs: Vec<f64> = (0..n * n)
+            .map(|q| ((q % n) as f64 * 0.1).sin() + (q / n) as f64 * 0.01)
+            .collect();
+        let mut b = vec![0.0; n * n];
+        Krylov::matvec(&a, &rp, &ci, &xs, &mut b);
+        let mut k = Krylov::new(&rp, &ci).unwrap();
+        k.set_aggregates(agg).unwrap();
+        k.factorize(&a).unwrap();
+        let mut run = |two_level: bool, long_step: bool| {
+            k.two_level = two_level;
+            let mut x = vec![0.0; n * n];
+            k.solve(&a, &b, &mut x, 1e-10, 400, long_step).unwrap();
+            let err = x
+                .iter()
+                .zip(&xs)
+                .map(|(p, q)| (p - q).abs())
+                .fold(0.0, f64::max);
+            (k.iterations, k.two_level_iterations, err)
+        };
+        let (it_off, tl_off, e_off) = run(false, true);
+        let (it_on, tl_on, e_on) = run(true, true);
+        let (it_sw, tl_sw, e_sw) = run(true, false);
+        eprintln!("iterations: ILU(0) {it_off}, two-level {it_on}, switched {it_sw} ({tl_sw})");
+        assert_eq!((tl_off, tl_on), (0, it_on));
+        assert!(2 * it_on <= it_off, "{it_on} against {it_off}");
+        assert_eq!(it_sw - tl_sw, TWO_LEVEL_AFTER);
+        assert!(it_sw < it_off, "{it_sw} against {it_off}");
+        // condition ~1e4 × tolerance 1e-10
+        for e in [e_off, e_on, e_sw] {
+            assert!(e < 1e-5, "{e}");
+        }
+    }
+
+    #[test]
+    fn aggregates_must_cover_the_unknowns_and_have_no_gap() {
+        let (rp, ci, _, agg) = diffusion(8, 1.0);
+        let mut k = Krylov::new(&rp, &ci).unwrap();
+        assert!(k
+            .set_aggregates(agg[..63].to_vec())
+            .unwrap_err()
+            .contains("63 aggregate indices for 64"));
+        // aggregate 0 renumbered past the last one (3 of 2 × 2): 0 is left empty
+        let gap: Vec<usize> = agg.iter().map(|&g| if g == 0 { 4 } else { g }).collect();
+        assert!(k
+            .set_aggregates(gap)
+            .unwrap_err()
+            .contains("aggregate 0 has no unknowns"));
+        k.set_aggregates(agg).unwrap();
+    }
 
     /// 1-D upwind advection–diffusion (an M-matrix): the solve reaches its tolerance 1e-12 and
     /// reproduces the manufactured solution to 1e-9 (the condition number is ~1e3).
@@ -251,7 +588,7 @@ mod tests {
         let mut b = vec![0.0; n];
         Krylov::matvec(&a, &rp, &ci, &xs, &mut b);
         let mut x = vec![0.0; n];
-        k.solve(&a, &b, &mut x, 1e-12, 500).unwrap();
+        k.solve(&a, &b, &mut x, 1e-12, 500, false).unwrap();
         for i in 0..n {
             assert!((x[i] - xs[i]).abs() < 1e-9, "{i}");
         }
