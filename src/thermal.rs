@@ -1500,6 +1500,83 @@ mod tests {
         }
     }
 
+    /// Conduction across the film: a concentric Couette film (h = C, p = 0, U at 1000 rpm, no
+    /// contact heat) heated by its own dissipation ηU²/h per unit area, one 1 ms step from the
+    /// uniform initial field. In a column half-way round from the oil hole (no θ or z gradient,
+    /// so advection and in-plane conduction do nothing there) the film's layers must solve the
+    /// 1-D balance written out here from docs/model.md §7: capacity ρc_p A h/n_f/dt, the
+    /// dissipation shared equally by the layers (Couette part uniform), conductance
+    /// k A n_f/h between layers and twice that (a half layer) to the journal-surface node and
+    /// to the bore surface, whose temperatures are the solved ones. The model's solve stops at
+    /// a relative residual of 1e-12 of the step's power imbalance: the layers agree to 1e-9 K
+    /// (the bound; their rise over the step is 0.02–0.03 K).
+    #[test]
+    fn film_layers_solve_the_one_dimensional_conduction_balance() {
+        let (p, g, mut m) = model();
+        let n = g.len();
+        let h = p.clearance;
+        let u = 1000.0 * 2.0 * PI / 60.0 * p.journal_radius();
+        let zeros = vec![0.0; n];
+        let film = FilmInput {
+            h: &vec![h; n],
+            p: &zeros,
+            eta: &vec![p.oil_viscosity; n],
+            phi_x: &vec![1.0; n],
+            phi_z: &vec![1.0; n],
+            u,
+            q_contact: &zeros,
+        };
+        let t0 = m.initial_state();
+        let mut st = t0.clone();
+        let dt = 1e-3;
+        m.step(&mut st, &film, dt).unwrap();
+        let k = 1;
+        let hole = (0..p.n_theta).find(|&i| m.g.is_hole(i, k)).expect("a hole cell in row 1");
+        let i = (hole + p.n_theta / 2) % p.n_theta;
+        let c = i + p.n_theta * k;
+        let nf = p.n_film;
+        let area = m.g.area;
+        let g_layer = p.oil_k * area * nf as f64 / h;
+        let cap = p.oil_density * p.oil_cp * area * h / nf as f64 / dt;
+        let q = p.oil_viscosity * u * u / h * area / nf as f64;
+        let t_j = m.w.rhs[m.g.surf(k)];
+        let t_b = BoreInterface::new(&p, &g).temperature(&st, c, h, 0.0);
+        // (cap + Σ G) T_m − Σ G T_neighbour = cap T0 + q, layer 0 at the journal
+        let mut a = nalgebra::DMatrix::<f64>::zeros(nf, nf);
+        let mut b = nalgebra::DVector::<f64>::zeros(nf);
+        for l in 0..nf {
+            a[(l, l)] += cap;
+            b[l] += cap * t0.film[c + n * l] + q;
+            for (nb, gl) in [(l.checked_sub(1), g_layer), (Some(l + 1).filter(|&x| x < nf), g_layer)] {
+                if let Some(j) = nb {
+                    a[(l, l)] += gl;
+                    a[(l, j)] -= gl;
+                }
+            }
+            if l == 0 {
+                a[(l, l)] += 2.0 * g_layer;
+                b[l] += 2.0 * g_layer * t_j;
+            }
+            if l + 1 == nf {
+                a[(l, l)] += 2.0 * g_layer;
+                b[l] += 2.0 * g_layer * t_b;
+            }
+        }
+        let t_ref = a.lu().solve(&b).unwrap();
+        for l in 0..nf {
+            let t = st.film[c + n * l];
+            assert!(
+                (t - t_ref[l]).abs() <= 1e-9,
+                "layer {l}: {t} K against {} K (rise {:.3} K)",
+                t_ref[l],
+                t - t0.film[c + n * l]
+            );
+        }
+        // the film did heat, hottest inside: the middle layer above both surfaces
+        let mid = st.film[c + n * (nf / 2)];
+        assert!(mid > t0.film[c] + 0.01 && mid > t_b.max(t_j), "{:?}", t_ref);
+    }
+
     /// Two conductances in series (the shell's half-cell and the film's half-layer at the
     /// bore): 1/g = 1/a + 1/b, and 0 when either is 0 (an open circuit).
     #[test]
