@@ -1531,7 +1531,9 @@ mod tests {
         let dt = 1e-3;
         m.step(&mut st, &film, dt).unwrap();
         let k = 1;
-        let hole = (0..p.n_theta).find(|&i| m.g.is_hole(i, k)).expect("a hole cell in row 1");
+        let hole = (0..p.n_theta)
+            .find(|&i| m.g.is_hole(i, k))
+            .expect("a hole cell in row 1");
         let i = (hole + p.n_theta / 2) % p.n_theta;
         let c = i + p.n_theta * k;
         let nf = p.n_film;
@@ -1547,7 +1549,10 @@ mod tests {
         for l in 0..nf {
             a[(l, l)] += cap;
             b[l] += cap * t0.film[c + n * l] + q;
-            for (nb, gl) in [(l.checked_sub(1), g_layer), (Some(l + 1).filter(|&x| x < nf), g_layer)] {
+            for (nb, gl) in [
+                (l.checked_sub(1), g_layer),
+                (Some(l + 1).filter(|&x| x < nf), g_layer),
+            ] {
                 if let Some(j) = nb {
                     a[(l, l)] += gl;
                     a[(l, j)] -= gl;
@@ -1575,6 +1580,49 @@ mod tests {
         // the film did heat, hottest inside: the middle layer above both surfaces
         let mid = st.film[c + n * (nf / 2)];
         assert!(mid > t0.film[c] + 0.01 && mid > t_b.max(t_j), "{:?}", t_ref);
+    }
+
+    /// Axial conduction in the shell: the end ring of shell cells (k = 0) 10 K above the rest,
+    /// a quiescent film, one 1 ms step. The next ring warms by its axial fluxes:
+    /// ΔT₁ = α dt/Δz² (T₀ − 2T₁ + T₂) at the step's end (backward Euler; the z-face's area
+    /// cancels between conductance k A/Δz and capacity ρc A Δz, α = k/(ρc); here
+    /// α dt/Δz² ≈ 0.009). The other paths (radial between layers that both start 10 K up, the
+    /// bore coupling to the film) carry of the order of ΔT₁/ΔT₀ ≈ 1 % of the axial flux:
+    /// the bound is 2 % (measured 0.996 and 0.9997 of it in the two layers).
+    #[test]
+    fn the_shell_conducts_axially() {
+        let (p, g, mut m) = model();
+        let n = g.len();
+        let zeros = vec![0.0; n];
+        let film = FilmInput {
+            h: &vec![p.clearance; n],
+            p: &zeros,
+            eta: &vec![p.oil_viscosity; n],
+            phi_x: &vec![1.0; n],
+            phi_z: &vec![1.0; n],
+            u: 0.0,
+            q_contact: &zeros,
+        };
+        let mut st = m.initial_state();
+        let t0 = st.shell[0];
+        for l in 0..p.n_r_shell {
+            for i in 0..p.n_theta {
+                st.shell[m.g.shell(i, 0, l)] += 10.0;
+            }
+        }
+        let dt = 1e-3;
+        m.step(&mut st, &film, dt).unwrap();
+        let fo = p.bearing_k / (p.bearing_density * p.bearing_cp) * dt / (g.dz * g.dz);
+        for l in 0..p.n_r_shell {
+            let t = |k: usize| st.shell[m.g.shell(3, k, l)];
+            let expected = fo * (t(0) - 2.0 * t(1) + t(2));
+            let t_1 = t(1);
+            let rise = t_1 - t0;
+            assert!(
+                (rise / expected - 1.0).abs() < 0.02,
+                "layer {l}: ring 1 rose {rise:e} K, axial conduction gives {expected:e} K"
+            );
+        }
     }
 
     /// Two conductances in series (the shell's half-cell and the film's half-layer at the
