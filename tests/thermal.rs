@@ -87,6 +87,19 @@ fn setup(p: &Params) -> (Grid, ThermalModel) {
     (g, m)
 }
 
+/// The default grid's model, the loaded film at 1000 rpm (peak contact heat 5e5 W/m²) and the
+/// field after `steps` steps of 1 ms from the initial one.
+fn loaded_after(steps: usize) -> (Params, Grid, ThermalModel, Film, ThermalState) {
+    let p = Params::default();
+    let (g, mut m) = setup(&p);
+    let f = Film::loaded(&p, &g, u_1000rpm(&p), 5e5);
+    let mut s = m.initial_state();
+    for _ in 0..steps {
+        m.step(&mut s, &f.input(), 1e-3).unwrap();
+    }
+    (p, g, m, f, s)
+}
+
 /// Surface speed at 1000 rpm [m/s].
 fn u_1000rpm(p: &Params) -> f64 {
     1000.0 * 2.0 * PI / 60.0 * p.journal_radius()
@@ -495,13 +508,7 @@ fn max_difference(a: &ThermalState, b: &ThermalState) -> f64 {
 #[test]
 fn long_steps_converge_in_fewer_iterations_with_the_two_level_preconditioner() {
     use journal_bearing::thermal::TWO_LEVEL_STEP;
-    let p = Params::default();
-    let (g, mut m) = setup(&p);
-    let f = Film::loaded(&p, &g, u_1000rpm(&p), 5e5);
-    let mut start = m.initial_state();
-    for _ in 0..50 {
-        m.step(&mut start, &f.input(), 1e-3).unwrap();
-    }
+    let (_, _, mut m, f, start) = loaded_after(50);
     // long: two-level from the first iteration
     let long = 0.5;
     assert!(long >= TWO_LEVEL_STEP);
@@ -584,13 +591,7 @@ fn bad_input_is_refused_and_leaves_the_state_unchanged() {
 
 #[test]
 fn outputs_have_the_documented_layouts() {
-    let p = Params::default();
-    let (g, mut m) = setup(&p);
-    let f = Film::loaded(&p, &g, u_1000rpm(&p), 5e5);
-    let mut s = m.initial_state();
-    for _ in 0..10 {
-        m.step(&mut s, &f.input(), 1e-3).unwrap();
-    }
+    let (p, g, m, _, s) = loaded_after(10);
     let nc = g.len();
     let mut mean = vec![0.0; nc];
     m.film_mean_temperature(&s, &mut mean);
