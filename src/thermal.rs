@@ -1625,6 +1625,47 @@ mod tests {
         }
     }
 
+    /// The aggregates of the two-level preconditioner as documented at [`AGGREGATE`]: a shell or
+    /// film cell of column (i, k) in block i/4 + ⌈n_θ/4⌉·(k/4), whatever its layer; the journal's
+    /// cells of bore row k (the overhang rings with the end rows) and the journal-surface node
+    /// of row k in one aggregate per block of 4 rows, after the columns' aggregates.
+    #[test]
+    fn aggregates_are_blocks_of_columns_and_of_journal_rows() {
+        let mut p = Params::default();
+        p.n_theta = 18;
+        p.n_z = 6;
+        p.journal_length = p.bearing_width + 2e-3;
+        let g = Grid::new(p.n_theta, p.n_z, p.bearing_radius, p.bearing_width);
+        let m = ThermalModel::new(&p, &g).unwrap();
+        let geo = &m.g;
+        let agg = geo.aggregates();
+        let (ntb, nzb) = (5, 2);
+        for k in 0..p.n_z {
+            for i in 0..p.n_theta {
+                let col = i / 4 + ntb * (k / 4);
+                for l in 0..p.n_r_shell {
+                    assert_eq!(agg[geo.shell(i, k, l)], col, "shell ({i}, {k}, {l})");
+                }
+                for f in 0..p.n_film {
+                    assert_eq!(agg[geo.film(i, k, f)], col, "film ({i}, {k}, {f})");
+                }
+            }
+            assert_eq!(agg[geo.surf(k)], ntb * nzb + k / 4, "surface node {k}");
+        }
+        assert_eq!(geo.joff, 1);
+        for j in 0..p.n_r_journal {
+            for kj in 0..geo.nzj {
+                let k = kj.saturating_sub(1).min(p.n_z - 1);
+                assert_eq!(
+                    agg[geo.journal(kj, j)],
+                    ntb * nzb + k / 4,
+                    "journal ({kj}, {j})"
+                );
+            }
+        }
+        assert_eq!(agg.iter().max(), Some(&(ntb * nzb + 1)));
+    }
+
     /// Two conductances in series (the shell's half-cell and the film's half-layer at the
     /// bore): 1/g = 1/a + 1/b, and 0 when either is 0 (an open circuit).
     #[test]

@@ -544,6 +544,22 @@ mod tests {
         }
     }
 
+    /// A coarse matrix without a positive pivot (here all zero: values that are not an
+    /// M-matrix with a capacity) is refused, not factorised.
+    #[test]
+    fn a_coarse_matrix_without_a_positive_pivot_is_refused() {
+        let (rp, ci, a, agg) = diffusion(8, 1.0);
+        let mut c = Coarse::new(agg).unwrap();
+        for bad in [0.0, -1.0, f64::NAN] {
+            let v = vec![bad; a.len()];
+            let e = c.factorize(&v, &rp, &ci).unwrap_err();
+            assert!(e.contains("coarse pivot"), "{e}");
+            assert!(!c.ready);
+        }
+        c.factorize(&a, &rp, &ci).unwrap();
+        assert!(c.ready);
+    }
+
     #[test]
     fn aggregates_must_cover_the_unknowns_and_have_no_gap() {
         let (rp, ci, _, agg) = diffusion(8, 1.0);
