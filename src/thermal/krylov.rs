@@ -16,10 +16,12 @@
 //! aggregation (each unknown belongs to one aggregate, a block of neighbouring cells; the
 //! coarse matrix is A_c = Rᵀ A R with R the aggregates' indicator vectors, solved by a dense
 //! LU) followed by ILU(0) on the residual it leaves (multiplicative: M⁻¹r = e + ILU⁻¹(r − A e),
-//! e = R A_c⁻¹ Rᵀ r). It costs one more matrix–vector product per application, so a solve
-//! starts with ILU(0) alone and switches to the two-level form (restarting BiCGSTAB from its
-//! iterate) only if it has not converged within [`TWO_LEVEL_AFTER`] iterations: the short
-//! steps of a start-up, which converge before that, are solved exactly as without it.
+//! e = R A_c⁻¹ Rᵀ r). It costs one more matrix–vector product per application, so only a
+//! solve the caller marks as a long step uses it from the first iteration (the heat model:
+//! steps of at least `TWO_LEVEL_STEP`); any other starts with ILU(0) alone and switches to the
+//! two-level form (restarting BiCGSTAB from its iterate) only if it has not converged within
+//! [`TWO_LEVEL_AFTER`] iterations: the short steps of a start-up, which converge before that,
+//! are solved exactly as without it.
 //!
 //! The thermal model falls back to the direct LU if this solve does not converge.
 #![forbid(unsafe_code)]
