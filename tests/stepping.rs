@@ -95,9 +95,9 @@ fn solver_statistics_of_a_short_run_are_pinned() {
             steps_failed: 0,
             steps_forced: 0,
             kink_retries: 1,
-            reynolds_solves: 270,
-            coupling_passes: 265,
-            back_substitutions: 2122,
+            reynolds_solves: 301,
+            coupling_passes: 296,
+            back_substitutions: 2342,
             stiffness_updates: 10,
             thermal_steps: 14,
             thermal_rejected: 0,
@@ -270,14 +270,18 @@ fn heat_up(duration: f64, step: f64) -> (Vec<Row>, StepStats) {
 /// jump to its new equilibrium, and the steps after every heat step fell back to ~10 µs.
 /// Measured on this run (10 s of heat-up, 2.85 K, at 1000 rpm in 1 s communication steps):
 /// 708 / 522 journal steps accepted / rejected without the extrapolation (switched off by
-/// hand), 186 / 8 with it; the bound of 500 steps in all sits between the two.
+/// hand), 186 / 8 with it, 92 / 3 with it and the fields' force rate in the Rosenbrock stages
+/// (`the_journal_follows_the_fields_drift_in_steps_as_long_as_the_heat_steps`); the bound of
+/// 500 steps in all sits between the first two.
 /// And a heat step cut short by a communication point keeps its proposal instead of growing
 /// from its own small error: growing made the first heat step of every communication step
-/// fail (7 rejected heat steps here, measured with the growth; 0 without it; bound 2).
+/// fail (7 rejected heat steps here, measured with the growth; 0 without it, 1 with the
+/// fields' force rate; bound 2).
 /// Accuracy: the same run in 0.1 s communication steps (every heat step ends on one, so ten
 /// times more ends) agrees at every whole second to within 8 solver.atol (8e-9 m, 2e-4 of the
-/// clearance; measured 1.7e-9 m, and 1.8e-8 m without the extrapolation) and 0.01 K, 5
-/// solver.thermal_atol, 0.35 % of the rise (measured 5.1e-3 K, 2.0e-3 K without it).
+/// clearance; measured 4.4e-10 m with the fields' force rate, 1.7e-9 m before it, and 1.8e-8 m
+/// without the extrapolation) and 0.01 K, 5 solver.thermal_atol, 0.35 % of the rise (measured
+/// 3.9e-3 K, 5.1e-3 K before the force rate, 2.0e-3 K without the extrapolation).
 #[test]
 fn heat_model_fields_are_extrapolated_between_heat_steps() {
     let (rows, stats) = heat_up(10.0, 1.0);
@@ -360,4 +364,22 @@ fn step_statistics_add_up_to_the_total() {
         back_substitutions >= factorizations,
         "{back_substitutions} back-substitutions"
     );
+}
+
+/// The fields' force rate in the Rosenbrock stages: during a heat-up the viscosity and the
+/// thermal growth drift, and the journal follows them. Without ∂F/∂t of that drift in the
+/// stages the embedded first-order solution of a step stays behind the drift (the stiff film
+/// holds it) and the error estimate is about half the step's displacement: the journal's steps
+/// are held to ~0.1 s whatever the tolerance allows. With it they are limited by the heat
+/// steps they end on. Measured on this run (36 x 8, 10 s of heat-up at 1000 rpm in 1 s
+/// communication steps): 187 + 9 journal steps accepted + rejected and 773 Reynolds solves
+/// with the rate switched off by hand (`FIELD_RATE_MAX_STEP` = 0), 92 + 3 and 526 with it
+/// (73 and 76 heat steps); the bound of 130 steps sits between them.
+/// The accuracy of the same run against 0.1 s communication steps is held by
+/// `heat_model_fields_are_extrapolated_between_heat_steps`.
+#[test]
+fn the_journal_follows_the_fields_drift_in_steps_as_long_as_the_heat_steps() {
+    let (_, stats) = heat_up(10.0, 1.0);
+    let steps = stats.steps_accepted + stats.steps_rejected;
+    assert!(steps <= 130, "{stats:?}");
 }

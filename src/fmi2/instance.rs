@@ -124,7 +124,7 @@ struct Header {
 
 const MAGIC: [u8; 8] = *b"JBFMUST\0";
 /// Version of the serialized-state layout; bump when `Envelope` or `State` change.
-pub const STATE_FORMAT: u32 = 4;
+pub const STATE_FORMAT: u32 = 5;
 
 fn grid_of(p: &Params) -> [u64; 5] {
     [p.n_theta, p.n_z, p.n_r_shell, p.n_film, p.n_r_journal].map(|n| n as u64)

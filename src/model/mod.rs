@@ -368,6 +368,7 @@ impl Model {
         st.h_heat_prev = 0.0;
         st.h_prev = 0.0;
         st.fields_time = t0;
+        st.f_fields = [0.0; 2];
         let r = &mut st.field_rates;
         for v in r
             .ln_eta

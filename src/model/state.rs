@@ -98,6 +98,12 @@ pub struct State {
     /// the whole step's change. Zero rates at the initial equilibrium.
     pub field_rates: FilmFields,
     pub fields_time: f64,
+    /// ∂F/∂t of the film force at fixed journal position, velocity and speed that the fields'
+    /// extrapolation along `field_rates` causes [N/s] (zero while the rates are): the time
+    /// derivative of the fields' part of the journal's right-hand side, for the error-
+    /// controlled steps' Rosenbrock stages (see `model::stepping`). Set with the rates, when a
+    /// heat step is accepted.
+    pub f_fields: [f64; 2],
 }
 
 /// The heat model's fields in the film — ln η and δ_T,B per cell, δ_T,J per axial cell — as
@@ -158,6 +164,7 @@ impl State {
         self.field_rates
             .delta_tj
             .clone_from(&other.field_rates.delta_tj);
+        self.f_fields = other.f_fields;
         self.fields_time = other.fields_time;
     }
 
@@ -247,7 +254,7 @@ impl State {
             ("h_prev", self.h_prev),
             ("fields_time", self.fields_time),
         ];
-        let arrays: [(&str, &[f64]); 28] = [
+        let arrays: [(&str, &[f64]); 29] = [
             ("pos", &self.pos),
             ("vel", &self.vel),
             ("p", &self.p),
@@ -270,6 +277,7 @@ impl State {
             ("jac_k", &self.jac_k),
             ("jac_d", &self.jac_d),
             ("f_omega", &self.f_omega),
+            ("f_fields", &self.f_fields),
             (
                 "outputs (position, forces)",
                 &[
@@ -389,6 +397,7 @@ impl State {
             h_prev: 0.0,
             field_rates: FilmFields::default(),
             fields_time: 0.0,
+            f_fields: [0.0; 2],
         }
     }
 }

@@ -37,7 +37,10 @@
 //!
 //! Between heat steps each journal stage sees the heat model's fields (viscosity, thermal
 //! growth) extrapolated to its time along the last heat step's rates ([`State::advance_fields`],
-//! docs/model.md §7), so that a heat step's end does not jump the journal's equilibrium.
+//! docs/model.md §7), so that a heat step's end does not jump the journal's equilibrium, and
+//! the stages' ∂f/∂t carries the film force's rate from that extrapolation
+//! ([`field_force_rate`], taken when a heat step is accepted), so that the embedded estimate
+//! follows the drift instead of holding the journal's steps far below the heat steps.
 //!
 //! The controllers' state (proposed steps, the last heat step and rate, the fields' rates, the
 //! stiffness and its age, the predictor's last start deflection and step) lives in [`State`],
@@ -263,7 +266,13 @@ fn ros2_attempt(
     let d = w_damping.copied().unwrap_or(d);
     let y0: Y = [st.pos[0], st.pos[1], st.vel[0], st.vel[1]];
     let rate = if omega1 > 0.0 { inputs.speed_rate } else { 0.0 };
-    let ft: Y = [0.0, 0.0, f_omega[0] * rate / m, f_omega[1] * rate / m];
+    // ∂f/∂t at fixed y: the speed ramp's and the extrapolated fields' change of the film force.
+    let ft: Y = [
+        0.0,
+        0.0,
+        (f_omega[0] * rate + st.f_fields[0]) / m,
+        (f_omega[1] * rate + st.f_fields[1]) / m,
+    ];
     let singular = || failed(t0, Failure::SingularIterationMatrix);
     let ros = Ros2::new(&k, &d, m, h).ok_or_else(singular)?;
     let k1 = ros
@@ -315,6 +324,71 @@ fn predict_deflection(core: &Core, st: &mut State, h: f64) -> Option<f64> {
         *d += r * (*d - d_prev);
     }
     Some(r)
+}
+
+/// Longest heat step whose fields' force rate the journal's steps take (longer heat steps
+/// leave it at zero, as before it existed) [s]. With it the journal follows the fields'
+/// extrapolation over a whole heat step, and the heat step's end sees the journal where the
+/// last step's temperature rates put it: an explicit coupling of journal and heat, which is
+/// stable while a heat step is short against the time the film's temperatures take to settle
+/// (the heat-up's steps of 0.1–20 s), and was measured unstable at steps of days in a settled
+/// bearing (36 × 8 Table 5 bearing at 1000 rpm: the heat steps fell from 1e9 s to 100 s with
+/// the journal and temperature rates alternating in sign and growing ×35 a step). Without the
+/// rate the journal's own error estimate limits how far it follows the extrapolation, which
+/// damped that loop. 10 s: half the longest step measured stable in that run (22 s, error
+/// estimates 0.6), far above the heat steps of the first minutes of a start-up.
+pub const FIELD_RATE_MAX_STEP: f64 = 10.0;
+
+/// ∂F/∂t of the film force at the state's journal position, velocity and speed `omega` that
+/// the fields' extrapolation along `st.field_rates` causes [N/s], by a difference over the last
+/// heat step's length: the film solved once more (in `scratch`, a copy of `st`) with the fields
+/// moved on by that length, against `st.forces`. The fields are linear in time between heat
+/// steps (the viscosity in its logarithm), so the difference is the derivative the journal's
+/// steps see until the next heat step, up to the film's own curvature in the fields.
+///
+/// Why: without it the Rosenbrock stages see the fields' drift only through f(t + h) of the
+/// second stage. ROS2 stays of second order (a W-method: any ∂f/∂t keeps its order), but its
+/// embedded first-order solution (the first stage alone) then hardly moves with the drift
+/// (the stiff film holds it back), so the error estimate is about half of the step's
+/// displacement whatever the step: in a heat-up at constant speed the steps stayed near 0.1 s.
+/// A failed solve leaves the derivative at zero, as before (the order of the steps does not
+/// depend on it). The film fields of the workspace are then refilled for `st`, so that the
+/// film of the last solve stays that of the state (the Reynolds factorisation is the probe's:
+/// nothing reads it before the next solve).
+fn field_force_rate(
+    core: &Core,
+    ws: &mut Workspace,
+    st: &State,
+    scratch: &mut State,
+    omega: f64,
+    stats: &mut StepStats,
+) -> Result<[f64; 2], ModelError> {
+    let h = st.h_heat_prev;
+    let r = &st.field_rates;
+    let at_rest = r
+        .ln_eta
+        .iter()
+        .chain(&r.delta_tb)
+        .chain(&r.delta_tj)
+        .all(|&q| q == 0.0);
+    if at_rest || !(h > 0.0 && h <= FIELD_RATE_MAX_STEP) {
+        return Ok([0.0; 2]);
+    }
+    scratch.copy_from(st);
+    scratch.advance_fields(st.time + h);
+    let rate = match ws.solver.evaluate(core, scratch, st.pos, st.vel, omega) {
+        Ok(f) => {
+            stats.coupling_passes += u64::from(f.coupling_iterations);
+            let f0 = &st.forces;
+            [
+                (f.f_h[0] + f.f_c[0] - f0.f_h[0] - f0.f_c[0]) / h,
+                (f.f_h[1] + f.f_c[1] - f0.f_h[1] - f0.f_c[1]) / h,
+            ]
+        }
+        Err(_) => [0.0; 2],
+    };
+    ws.solver.film.fill(core, st, &st.delta_e, st.pos, st.vel)?;
+    Ok(rate)
 }
 
 /// Film forces, damping and outputs at the end of an accepted step (st at its end time).
@@ -520,6 +594,8 @@ fn step_adaptive(
                 refresh_stiffness_at_end(core, ws, trial, stats);
                 trial.outputs = ws.outputs(core, trial);
                 super::limits::check_state(p, sync, trial)?;
+                let omega = speed_at(inputs, t_comm, trial.time);
+                trial.f_fields = field_force_rate(core, ws, trial, backup, omega, stats)?;
                 stats.thermal_steps += 1;
                 if p.thermal_adaptive {
                     let h_new = (h * step_factor(err)).min(p.max_internal_step);
