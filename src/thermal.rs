@@ -1633,7 +1633,8 @@ mod tests {
     fn aggregates_are_blocks_of_columns_and_of_journal_rows() {
         let mut p = Params::default();
         p.n_theta = 18;
-        p.n_z = 6;
+        // 8 rows, two full blocks: an overhang ring clamped one row too far would open a third.
+        p.n_z = 8;
         p.journal_length = p.bearing_width + 2e-3;
         let g = Grid::new(p.n_theta, p.n_z, p.bearing_radius, p.bearing_width);
         let m = ThermalModel::new(&p, &g).unwrap();

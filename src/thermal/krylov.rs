@@ -507,8 +507,10 @@ mod tests {
     }
 
     /// A long step (capacity 1e-3 of the conduction): ILU(0) alone needs many iterations, the
-    /// two-level form far fewer (measured 43 → 11; bound: at most half), and a solve that switches
-    /// after TWO_LEVEL_AFTER iterations in between (21: 12 + 9), all to the solution.
+    /// two-level form far fewer (measured 43 → 11; bounds: at most half, and at most 16, which
+    /// a coarse correction subtracted instead of added exceeds: measured 20 with it), and a
+    /// solve that switches after TWO_LEVEL_AFTER iterations in between (21: 12 + 9), all to the
+    /// solution.
     #[test]
     fn the_two_level_preconditioner_cuts_the_iterations_of_a_long_step() {
         let n = 48;
@@ -538,11 +540,51 @@ mod tests {
         eprintln!("iterations: ILU(0) {it_off}, two-level {it_on}, switched {it_sw} ({tl_sw})");
         assert_eq!((tl_off, tl_on), (0, it_on));
         assert!(2 * it_on <= it_off, "{it_on} against {it_off}");
+        assert!(it_on <= 16, "{it_on}");
         assert_eq!(it_sw - tl_sw, TWO_LEVEL_AFTER);
         assert!(it_sw < it_off, "{it_sw} against {it_off}");
         // condition ~1e4 × tolerance 1e-10
         for e in [e_off, e_on, e_sw] {
             assert!(e < 1e-5, "{e}");
+        }
+    }
+
+    /// A solve capped below convergence fails with what it reached: the same long step as
+    /// above at 5 iterations (two-level from the first) and at 15 (ILU(0) alone for
+    /// TWO_LEVEL_AFTER = 12, then 3 two-level ones): an error, the iterations at the cap, those
+    /// after the switch counted apart, the relative residual left above the tolerance and
+    /// below 1 (the iterations did reduce it) and the same in the message.
+    #[test]
+    fn a_solve_capped_below_convergence_fails_with_its_residual() {
+        let n = 48;
+        let (rp, ci, a, agg) = diffusion(n, 1e-3);
+        let b: Vec<f64> = (0..n * n).map(|q| 1.0 + (q % 7) as f64).collect();
+        let mut k = Krylov::new(&rp, &ci).unwrap();
+        k.set_aggregates(agg).unwrap();
+        k.factorize(&a).unwrap();
+        k.two_level = true;
+        for (cap, long_step, after_switch) in [(5, true, 5), (15, false, 3)] {
+            let mut x = vec![0.0; n * n];
+            let e = k.solve(&a, &b, &mut x, 1e-10, cap, long_step).unwrap_err();
+            assert_eq!(
+                (k.iterations, k.two_level_iterations),
+                (cap, after_switch),
+                "{e}"
+            );
+            assert!(k.residual > 1e-10 && k.residual < 1.0, "{}", k.residual);
+            assert!(e.contains(&format!("after {cap} iterations")), "{e}");
+            let mut r = vec![0.0; n * n];
+            Krylov::matvec(&a, &rp, &ci, &x, &mut r);
+            let (rr, bb) = r.iter().zip(&b).fold((0.0, 0.0), |(s, t), (ax, bq)| {
+                (s + (bq - ax) * (bq - ax), t + bq * bq)
+            });
+            // The recursion's residual is that of the iterate (to round-off of 1e-10 relative).
+            let true_res = (rr / bb).sqrt();
+            assert!(
+                (true_res - k.residual).abs() <= 1e-6 * k.residual + 1e-12,
+                "{true_res} against {}",
+                k.residual
+            );
         }
     }
 
