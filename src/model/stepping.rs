@@ -761,3 +761,73 @@ impl Model {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::params::Params;
+
+    /// The fields' force rate of a 36 × 8 model (rough, heat model on; with or without the
+    /// elastic shell) at its equilibrium at 1000 rpm under 1 kN (full film), with the viscosity
+    /// of every cell at the ln η rate `ln_eta_rate` [1/s] after a heat step of `h` s: the rate,
+    /// the coupling passes it cost, the film forces it started from, and whether the
+    /// workspace's film is the state's afterwards, bit for bit.
+    fn rate_after(elastic: bool, h: f64, ln_eta_rate: f64) -> ([f64; 2], u64, FilmForces, bool) {
+        let p = Params {
+            n_theta: 36,
+            n_z: 8,
+            elastic_on: elastic,
+            ..Params::default()
+        };
+        let mut m = Model::new(p).unwrap();
+        let w = 1000.0 * std::f64::consts::PI / 30.0;
+        m.initialize_at_speed(0.0, 1000.0, w).unwrap();
+        let mut st = State::empty();
+        st.copy_from(&m.state);
+        st.h_heat_prev = h;
+        st.field_rates.ln_eta.iter_mut().for_each(|q| *q = ln_eta_rate);
+        let film_before = m.ws.solver.film.h.clone();
+        let mut scratch = State::empty();
+        let mut stats = StepStats::default();
+        let f = field_force_rate(&m.core, &mut m.ws, &st, &mut scratch, w, &mut stats).unwrap();
+        let same_film = m.ws.solver.film.h == film_before;
+        (f, stats.coupling_passes, st.forces, same_film)
+    }
+
+    /// The rate's component along the film force, per film force [1/s].
+    fn along(f: &[f64; 2], f0: &FilmForces) -> f64 {
+        let t = [f0.f_h[0] + f0.f_c[0], f0.f_h[1] + f0.f_c[1]];
+        (f[0] * t[0] + f[1] * t[1]) / (t[0] * t[0] + t[1] * t[1])
+    }
+
+    /// A difference over the last heat step. With the viscosity falling 1 %/s and a heat step
+    /// of h, the rigid film's force (the Reynolds pressure with cavitation is proportional to a
+    /// uniform η, the cavitated set unchanged; no asperity contact in this full film) changes by
+    /// −(1 − e^(−0.01 h))/h of itself per second, to the solver's tolerance (bound 1e-6 of it).
+    /// With the elastic shell the deflection follows the smaller pressure and closes the film a
+    /// little, so the rate is smaller: measured 0.891 of the rigid one, bracket 0.8–1.
+    /// Zero without a solve at rest, after a heat step of zero length and after one longer
+    /// than FIELD_RATE_MAX_STEP (the gate, see there); the workspace's film is the state's
+    /// afterwards.
+    #[test]
+    fn the_fields_force_rate_is_a_difference_over_the_last_heat_step_and_gated() {
+        for h in [1.0, FIELD_RATE_MAX_STEP] {
+            let expect = -(1.0 - (-0.01 * h).exp()) / h;
+            let (f, passes, f0, same_film) = rate_after(false, h, -0.01);
+            assert!(passes > 0 && same_film, "h = {h}: {passes} passes");
+            let rigid = along(&f, &f0);
+            assert!(
+                (rigid - expect).abs() <= 1e-6 * expect.abs(),
+                "rigid, h = {h}: {rigid:e} against {expect:e}"
+            );
+            let (f, passes, f0, same_film) = rate_after(true, h, -0.01);
+            assert!(passes > 0 && same_film, "h = {h}: {passes} passes");
+            let ratio = along(&f, &f0) / expect;
+            assert!((0.8..1.0).contains(&ratio), "elastic, h = {h}: {ratio}");
+        }
+        for (h, rate) in [(1.0, 0.0), (0.0, -0.01), (1.0001 * FIELD_RATE_MAX_STEP, -0.01)] {
+            let (f, passes, _, same_film) = rate_after(true, h, rate);
+            assert_eq!((f, passes, same_film), ([0.0; 2], 0, true), "h = {h}, rate {rate}");
+        }
+    }
+}
