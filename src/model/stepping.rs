@@ -785,7 +785,10 @@ mod tests {
         let mut st = State::empty();
         st.copy_from(&m.state);
         st.h_heat_prev = h;
-        st.field_rates.ln_eta.iter_mut().for_each(|q| *q = ln_eta_rate);
+        st.field_rates
+            .ln_eta
+            .iter_mut()
+            .for_each(|q| *q = ln_eta_rate);
         let film_before = m.ws.solver.film.h.clone();
         let mut scratch = State::empty();
         let mut stats = StepStats::default();
@@ -825,9 +828,17 @@ mod tests {
             let ratio = along(&f, &f0) / expect;
             assert!((0.8..1.0).contains(&ratio), "elastic, h = {h}: {ratio}");
         }
-        for (h, rate) in [(1.0, 0.0), (0.0, -0.01), (1.0001 * FIELD_RATE_MAX_STEP, -0.01)] {
+        for (h, rate) in [
+            (1.0, 0.0),
+            (0.0, -0.01),
+            (1.0001 * FIELD_RATE_MAX_STEP, -0.01),
+        ] {
             let (f, passes, _, same_film) = rate_after(true, h, rate);
-            assert_eq!((f, passes, same_film), ([0.0; 2], 0, true), "h = {h}, rate {rate}");
+            assert_eq!(
+                (f, passes, same_film),
+                ([0.0; 2], 0, true),
+                "h = {h}, rate {rate}"
+            );
         }
     }
 }
