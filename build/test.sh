@@ -6,6 +6,8 @@
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 bash build/setup.sh
+# Formatting first (seconds): rustfmt's layout, as `cargo fmt` writes it.
+cargo fmt --check
 # The packaged FMU first (release build), so the import tests and the Python tests share it.
 export JB_FMU=$PWD/$(bash build/package.sh)
 cargo test --no-fail-fast 2>&1

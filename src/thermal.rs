@@ -1444,6 +1444,39 @@ mod tests {
         assert_eq!(b.residual(), 0.5);
     }
 
+    /// A concentric film of n cells (thickness the clearance, the oil's inlet viscosity, flow
+    /// factors 1, no pressure and no contact heat), lent as the heat model's input at surface
+    /// speed u.
+    struct UniformFilm {
+        h: Vec<f64>,
+        eta: Vec<f64>,
+        ones: Vec<f64>,
+        zeros: Vec<f64>,
+    }
+
+    impl UniformFilm {
+        fn new(p: &Params, n: usize) -> UniformFilm {
+            UniformFilm {
+                h: vec![p.clearance; n],
+                eta: vec![p.oil_viscosity; n],
+                ones: vec![1.0; n],
+                zeros: vec![0.0; n],
+            }
+        }
+
+        fn input(&self, u: f64) -> FilmInput<'_> {
+            FilmInput {
+                h: &self.h,
+                p: &self.zeros,
+                eta: &self.eta,
+                phi_x: &self.ones,
+                phi_z: &self.ones,
+                u,
+                q_contact: &self.zeros,
+            }
+        }
+    }
+
     fn model() -> (Params, Grid, ThermalModel) {
         let mut p = Params::default();
         p.n_theta = 16;
@@ -1516,16 +1549,8 @@ mod tests {
         let n = g.len();
         let h = p.clearance;
         let u = 1000.0 * 2.0 * PI / 60.0 * p.journal_radius();
-        let zeros = vec![0.0; n];
-        let film = FilmInput {
-            h: &vec![h; n],
-            p: &zeros,
-            eta: &vec![p.oil_viscosity; n],
-            phi_x: &vec![1.0; n],
-            phi_z: &vec![1.0; n],
-            u,
-            q_contact: &zeros,
-        };
+        let uniform = UniformFilm::new(&p, n);
+        let film = uniform.input(u);
         let t0 = m.initial_state();
         let mut st = t0.clone();
         let dt = 1e-3;
@@ -1593,16 +1618,8 @@ mod tests {
     fn the_shell_conducts_axially() {
         let (p, g, mut m) = model();
         let n = g.len();
-        let zeros = vec![0.0; n];
-        let film = FilmInput {
-            h: &vec![p.clearance; n],
-            p: &zeros,
-            eta: &vec![p.oil_viscosity; n],
-            phi_x: &vec![1.0; n],
-            phi_z: &vec![1.0; n],
-            u: 0.0,
-            q_contact: &zeros,
-        };
+        let uniform = UniformFilm::new(&p, n);
+        let film = uniform.input(0.0);
         let mut st = m.initial_state();
         let t0 = st.shell[0];
         for l in 0..p.n_r_shell {

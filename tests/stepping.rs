@@ -160,8 +160,10 @@ fn the_squeeze_film_kink_costs_no_micro_steps() {
 /// 1000 rpm (temperatures at ambient): the heat-up takes minutes of simulated time and the
 /// journal follows it, after which the error estimates vanish and the steps grow
 /// geometrically (at most 4x per step) up to solver.max_internal_step, so the step costs a
-/// few thousand internal steps (measured: about 5500 journal steps, half of them after
-/// rejections at the heat steps' force jumps, and about 230 thermal steps), not 1e10 s / 1 ms.
+/// few hundred internal steps (measured: 550 + 5 journal steps accepted + rejected and
+/// 389 + 144 heat steps; 1106 + 48 and 272 + 41 before the fields' force rate), not
+/// 1e10 s / 1 ms. It also guards the force rate's gate (`FIELD_RATE_MAX_STEP`): without it the
+/// heat steps of the settled bearing fell to ~100 s and the step did not end.
 #[test]
 fn a_huge_communication_step_costs_what_the_physics_needs() {
     let mut m = Model::new(grid(36, 8)).unwrap();
@@ -268,11 +270,16 @@ fn heat_up(duration: f64, step: f64) -> (Vec<Row>, StepStats) {
 /// thermal growth) along their last heat step's rates between heat steps. Without it each heat
 /// step's end changed them by the whole step's change at once, the journal had to follow a
 /// jump to its new equilibrium, and the steps after every heat step fell back to ~10 µs.
+/// And the fields' force rate in the Rosenbrock stages (`model::stepping`): without ∂F/∂t of
+/// the fields' drift the embedded first-order solution of a step stays behind the drift (the
+/// stiff film holds it) and the error estimate is about half the step's displacement, so the
+/// journal's steps were held to ~0.1 s whatever the tolerance allowed; with it they end on the
+/// heat steps.
 /// Measured on this run (10 s of heat-up, 2.85 K, at 1000 rpm in 1 s communication steps):
 /// 708 / 522 journal steps accepted / rejected without the extrapolation (switched off by
-/// hand), 186 / 8 with it, 92 / 3 with it and the fields' force rate in the Rosenbrock stages
-/// (`the_journal_follows_the_fields_drift_in_steps_as_long_as_the_heat_steps`); the bound of
-/// 500 steps in all sits between the first two.
+/// hand), 186 / 8 with it, 92 / 3 with it and the fields' force rate (526 Reynolds solves;
+/// with the rate switched off by hand, `FIELD_RATE_MAX_STEP` = 0: 187 / 9 and 773). The bound
+/// of 130 steps in all fails without either mechanism.
 /// And a heat step cut short by a communication point keeps its proposal instead of growing
 /// from its own small error: growing made the first heat step of every communication step
 /// fail (7 rejected heat steps here, measured with the growth; 0 without it, 1 with the
@@ -286,7 +293,7 @@ fn heat_up(duration: f64, step: f64) -> (Vec<Row>, StepStats) {
 fn heat_model_fields_are_extrapolated_between_heat_steps() {
     let (rows, stats) = heat_up(10.0, 1.0);
     let steps = stats.steps_accepted + stats.steps_rejected;
-    assert!(steps <= 500, "{stats:?}");
+    assert!(steps <= 130, "{stats:?}");
     assert!(stats.thermal_rejected <= 2, "{stats:?}");
     let (fine, _) = heat_up(10.0, 0.1);
     let p = grid(36, 8);
@@ -364,22 +371,4 @@ fn step_statistics_add_up_to_the_total() {
         back_substitutions >= factorizations,
         "{back_substitutions} back-substitutions"
     );
-}
-
-/// The fields' force rate in the Rosenbrock stages: during a heat-up the viscosity and the
-/// thermal growth drift, and the journal follows them. Without ∂F/∂t of that drift in the
-/// stages the embedded first-order solution of a step stays behind the drift (the stiff film
-/// holds it) and the error estimate is about half the step's displacement: the journal's steps
-/// are held to ~0.1 s whatever the tolerance allows. With it they are limited by the heat
-/// steps they end on. Measured on this run (36 x 8, 10 s of heat-up at 1000 rpm in 1 s
-/// communication steps): 187 + 9 journal steps accepted + rejected and 773 Reynolds solves
-/// with the rate switched off by hand (`FIELD_RATE_MAX_STEP` = 0), 92 + 3 and 526 with it
-/// (73 and 76 heat steps); the bound of 130 steps sits between them.
-/// The accuracy of the same run against 0.1 s communication steps is held by
-/// `heat_model_fields_are_extrapolated_between_heat_steps`.
-#[test]
-fn the_journal_follows_the_fields_drift_in_steps_as_long_as_the_heat_steps() {
-    let (_, stats) = heat_up(10.0, 1.0);
-    let steps = stats.steps_accepted + stats.steps_rejected;
-    assert!(steps <= 130, "{stats:?}");
 }

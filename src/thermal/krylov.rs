@@ -578,10 +578,11 @@ mod tests {
             let (rr, bb) = r.iter().zip(&b).fold((0.0, 0.0), |(s, t), (ax, bq)| {
                 (s + (bq - ax) * (bq - ax), t + bq * bq)
             });
-            // The recursion's residual is that of the iterate (to round-off of 1e-10 relative).
+            // The recursion's residual is that of the iterate, to the recursion's drift
+            // (measured 1.8e-12 and 6.7e-11 relative at the two caps; bound 1e-9).
             let true_res = (rr / bb).sqrt();
             assert!(
-                (true_res - k.residual).abs() <= 1e-6 * k.residual + 1e-12,
+                (true_res - k.residual).abs() <= 1e-9 * k.residual,
                 "{true_res} against {}",
                 k.residual
             );
