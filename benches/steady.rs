@@ -2,7 +2,8 @@
 //! from a fresh state each time (the model and its symbolic factorisation built once, outside
 //! the timing): rigid isothermal smooth at 144 × 32 and 288 × 64, and the default mixed
 //! elastic model (rough, elastic shell, isothermal) at the default grid. Prints the numeric
-//! factorisations and back-substitutions one equilibrium costs.
+//! factorisations and back-substitutions one equilibrium costs, on the model's grid and on its
+//! coarse levels (the rigid film's nested start, `src/model/coarse.rs`).
 use criterion::{criterion_group, criterion_main, Criterion};
 use journal_bearing::model::Model;
 use journal_bearing::params::Params;
@@ -25,13 +26,18 @@ fn bench(c: &mut Criterion) {
         let mut m = Model::new(p).unwrap();
         let fresh = m.state().clone();
         let (f0, b0) = m.reynolds_counts();
+        let (cf0, cb0) = m.coarse_reynolds_counts();
         m.initialize_at_speed(0.0, 1000.0, omega).unwrap();
         let (f1, b1) = m.reynolds_counts();
+        let (cf1, cb1) = m.coarse_reynolds_counts();
         println!(
-            "{name}: eccentricity ratio {:.6}, {} factorisations, {} back-substitutions",
+            "{name}: eccentricity ratio {:.6}, {} factorisations, {} back-substitutions; \
+             coarse levels {} and {}",
             m.outputs().eccentricity_ratio,
             f1 - f0,
-            b1 - b0
+            b1 - b0,
+            cf1 - cf0,
+            cb1 - cb0
         );
         g.bench_function(name, |b| {
             b.iter(|| {

@@ -184,16 +184,15 @@ fn rigid_newton(
     Ok(None)
 }
 
-/// Static/steady equilibrium position under `load` at speed `omega` (v = 0) and the forces
-/// there; the workspace's last solve is that of the returned point.
-pub(crate) fn equilibrium(
+/// The start from the closed forms (the short-bearing point, or the rigid contact solution
+/// when it is the smaller eccentricity), with `st.p` seeding the cavitation set.
+fn closed_form_start(
     core: &Core,
     solver: &mut FilmSolver,
-    jw: &mut JacobianWork,
     st: &mut State,
     load: f64,
     omega: f64,
-) -> Result<([f64; 2], FilmForces), ModelError> {
+) -> [f64; 2] {
     let c = core.params.clearance;
     let dir = core.load_dir;
     let g = &core.grid;
@@ -213,7 +212,7 @@ pub(crate) fn equilibrium(
             angle = load_angle;
         }
     }
-    let mut pos = [e0 * angle.cos(), e0 * angle.sin()];
+    let pos = [e0 * angle.cos(), e0 * angle.sin()];
     // Warm start of the cavitation set: pressurised where the rigid film converges (∂h/∂θ < 0).
     for k in 0..g.n_z {
         for i in 0..g.n_theta {
@@ -221,6 +220,27 @@ pub(crate) fn equilibrium(
             st.p[g.idx(i, k)] = if dh_dtheta < 0.1 * e0 { 1.0 } else { 0.0 };
         }
     }
+    pos
+}
+
+/// Static/steady equilibrium position under `load` at speed `omega` (v = 0) and the forces
+/// there; the workspace's last solve is that of the returned point. `start`: a position to
+/// start from instead of the closed forms, with `st.p` already seeding the cavitation set
+/// (the coarse level's point, `coarse`).
+pub(crate) fn equilibrium(
+    core: &Core,
+    solver: &mut FilmSolver,
+    jw: &mut JacobianWork,
+    st: &mut State,
+    load: f64,
+    omega: f64,
+    start: Option<[f64; 2]>,
+) -> Result<([f64; 2], FilmForces), ModelError> {
+    let c = core.params.clearance;
+    let mut pos = match start {
+        Some(pos) => pos,
+        None => closed_form_start(core, solver, st, load, omega),
+    };
     let tol = EQ_TOL * load.max(1.0);
     let norm = |r: [f64; 2]| (r[0] * r[0] + r[1] * r[1]).sqrt();
     if !core.params.elastic_on {
@@ -298,10 +318,11 @@ mod tests {
     use crate::params::Params;
 
     /// Reynolds factorisations of the rigid isothermal smooth 1 kN / 1000 rpm equilibrium
-    /// (the `steady --load 1000` point, ε ≈ 0.95) at 72 × 16: measured 6 (one per pass of the
-    /// interleaved Newton / active-set iteration from the short-bearing start); bound 7. A
-    /// converged active set at every Newton step took 13, finite-difference stiffnesses cost two
-    /// more solves per step.
+    /// (the `steady --load 1000` point, ε ≈ 0.95) at 72 × 16, the short-bearing start on the
+    /// model's own grid (its coarse level removed; `coarse` tests the start from it): measured 6
+    /// (one per pass of the interleaved Newton / active-set iteration); bound 7. A converged
+    /// active set at every Newton step took 13, finite-difference stiffnesses cost two more
+    /// solves per step.
     #[test]
     fn smooth_equilibrium_takes_a_handful_of_factorisations() {
         let mut p = Params::default();
@@ -311,6 +332,7 @@ mod tests {
         p.elastic_on = false;
         p.thermal_on = false;
         let mut m = Model::new(p).unwrap();
+        m.coarse = None;
         let (f0, b0) = m.reynolds_counts();
         let omega = 1000.0 * std::f64::consts::PI / 30.0;
         m.initialize_at_speed(0.0, 1000.0, omega).unwrap();

@@ -18,6 +18,7 @@
 #![forbid(unsafe_code)]
 
 mod checks;
+mod coarse;
 mod coupling;
 mod equilibrium;
 mod error;
@@ -93,6 +94,9 @@ pub struct Model {
     /// part of the state.
     last_stats: StepStats,
     total_stats: StepStats,
+    /// The same model on the halved grid, which starts a rigid-film equilibrium
+    /// ([`coarse`]); `None` with the elastic shell, a user contact law or a small grid.
+    coarse: Option<Box<Model>>,
 }
 
 /// The film of one cell, from the state (see [`Model::film_of_state`]).
@@ -126,6 +130,12 @@ impl Model {
 
     fn build(params: Params, law: Option<Box<dyn ContactLaw>>) -> Result<Model, ModelError> {
         params.validate()?;
+        // A user law cannot be copied to the coarse level; a coarse grid that the parameter
+        // checks refuse (it has no level then) only loses the shortcut.
+        let coarse = match (&law, coarse::coarse_params(&params)) {
+            (None, Some(cp)) => Model::build(cp, None).ok().map(Box::new),
+            _ => None,
+        };
         let grid = Grid::new(
             params.n_theta,
             params.n_z,
@@ -223,6 +233,7 @@ impl Model {
             state,
             last_stats: StepStats::default(),
             total_stats: StepStats::default(),
+            coarse,
         })
     }
 
@@ -346,16 +357,9 @@ impl Model {
         st.time = t0;
         st.vel = [0.0; 2];
         st.thermal_pending = 0.0;
-        let ws = &mut self.ws;
         // The equilibrium's last solve is that of its point: forces and factorisation are final.
-        let (pos, forces) = equilibrium(
-            &self.core,
-            &mut ws.solver,
-            &mut ws.jac,
-            &mut st,
-            load,
-            omega,
-        )?;
+        let (pos, forces) = self.equilibrium_point(&mut st, load, omega)?;
+        let ws = &mut self.ws;
         st.pos = pos;
         st.forces = forces;
         store_damping(&self.core, &mut ws.solver.film, &mut ws.jac, &mut st);
@@ -389,6 +393,44 @@ impl Model {
         }
         self.state = st;
         Ok(())
+    }
+
+    /// Equilibrium position under `load` at `omega` (v = 0) with the fields of `st`, started
+    /// from the coarse level's point when there is one (see [`coarse`]); `st.p` is its
+    /// pressure, the workspace's last solve that of the point.
+    fn equilibrium_point(
+        &mut self,
+        st: &mut State,
+        load: f64,
+        omega: f64,
+    ) -> Result<([f64; 2], FilmForces), ModelError> {
+        let start = match self.coarse.as_deref_mut() {
+            Some(c) => coarse::coarse_start(c, &self.core.grid, st, load, omega),
+            None => None,
+        };
+        let ws = &mut self.ws;
+        equilibrium(
+            &self.core,
+            &mut ws.solver,
+            &mut ws.jac,
+            st,
+            load,
+            omega,
+            start,
+        )
+    }
+
+    /// Numeric factorisations and back-substitutions of the coarse levels' Reynolds solvers
+    /// since the model was built (their sum over the levels; see [`Model::reynolds_counts`]).
+    pub fn coarse_reynolds_counts(&self) -> (u64, u64) {
+        match self.coarse.as_deref() {
+            Some(c) => {
+                let (f, b) = c.reynolds_counts();
+                let (fc, bc) = c.coarse_reynolds_counts();
+                (f + fc, b + bc)
+            }
+            None => (0, 0),
+        }
     }
 
     /// Journal held at eccentricity ratio `eps` along the load direction, speed `omega`, v = 0:
