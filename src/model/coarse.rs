@@ -36,9 +36,10 @@ pub(crate) fn coarse_params(p: &Params) -> Option<Params> {
 }
 
 /// Coarse cell column (or ring) of fine column `i` of `n_fine` when there are `n_coarse`: the
-/// one holding the fine cell's centre.
+/// one holding the fine cell's centre (below `n_coarse` for every i < n_fine, as
+/// 2i + 1 < 2 n_fine).
 fn coarse_of(i: usize, n_fine: usize, n_coarse: usize) -> usize {
-    ((2 * i + 1) * n_coarse / (2 * n_fine)).min(n_coarse - 1)
+    (2 * i + 1) * n_coarse / (2 * n_fine)
 }
 
 /// `dst` per coarse cell: the mean of `src` over the fine cells whose centres it holds.
@@ -185,11 +186,16 @@ mod tests {
             let omega = 1000.0 * std::f64::consts::PI / 30.0;
             m.initialize_at_speed(0.0, 1000.0, omega).unwrap();
             let (f1, _) = m.reynolds_counts();
-            (
-                f1 - f0,
-                m.outputs().eccentricity_ratio,
-                m.coarse_reynolds_counts().0,
-            )
+            // The coarse counts are the sum over the levels.
+            let mut levels = (0, 0);
+            let mut level = m.coarse.as_deref();
+            while let Some(c) = level {
+                let (f, b) = c.reynolds_counts();
+                levels = (levels.0 + f, levels.1 + b);
+                level = c.coarse.as_deref();
+            }
+            assert_eq!(m.coarse_reynolds_counts(), levels);
+            (f1 - f0, m.outputs().eccentricity_ratio, levels.0)
         };
         let (with, eps_with, coarse_f) = run(true);
         let (without, eps_without, none_f) = run(false);
