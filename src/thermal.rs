@@ -1642,6 +1642,84 @@ mod tests {
         }
     }
 
+    /// Entry (r, c) of the step's matrix A as last written (0 outside the pattern).
+    fn entry(m: &ThermalModel, r: usize, c: usize) -> f64 {
+        let (lo, hi) = (m.row_ptr[r], m.row_ptr[r + 1]);
+        m.col_idx[lo..hi]
+            .binary_search(&c)
+            .map_or(0.0, |q| m.values[lo + q])
+    }
+
+    /// The film's conduction along θ and z (docs/model.md §7, the module header): between
+    /// neighbouring cells of one film layer a conductance k × (face area) / (distance of the
+    /// centres), the face's thickness the mean of the two cells' h shared by the n_f layers:
+    /// k (h₁ + h₂)/(2n_f) Δz/Δx across a θ-face (Δx = R_B Δθ, the east face of the last column
+    /// that of the first), k (h₁ + h₂)/(2n_f) Δx/Δz across a z-face between rows, and nothing
+    /// through the film's ends. In a quiescent film (U = 0, p = 0: no advection, no viscous
+    /// heat) these are the off-diagonal entries −G of the step's matrix between the two cells,
+    /// both ways; and every film row sums to its capacity ρc_p A h/(n_f Δt), since conduction
+    /// only moves heat between cells (the film exchanges nothing with the ambient). The film
+    /// varies in θ and z, so that no face's mean is either cell's h. Through microns of oil
+    /// this conduction carries little heat next to the advection (no figure of the other tests
+    /// moves measurably without it), so it is checked here in the matrix, where it is exact:
+    /// the bound is 1e-14 relative (the same products in another order, a few ulp), 1e-12 of
+    /// the diagonal for the row sums (the diagonal's terms, up to 6 times the capacity, cancel
+    /// against the off-diagonal ones).
+    #[test]
+    fn the_film_conducts_along_theta_and_z_through_the_mean_face_thickness() {
+        let (p, g, mut m) = model();
+        let (nt, nz, nf) = (p.n_theta, p.n_z, p.n_film);
+        let n = g.len();
+        let mut uniform = UniformFilm::new(&p, n);
+        for k in 0..nz {
+            for i in 0..nt {
+                uniform.h[i + nt * k] =
+                    p.clearance * (1.0 + 0.5 * (i as f64).sin() + 0.3 * k as f64);
+            }
+        }
+        let film = uniform.input(0.0);
+        let dt = 1e-3;
+        m.prepare(&film);
+        m.write_matrix(dt);
+        let (dx, dz) = (g.dx(), g.dz);
+        let layer = |h1: f64, h2: f64| 0.5 * (h1 + h2) / nf as f64;
+        let close = |a: f64, b: f64| (a - b).abs() <= 1e-14 * b.abs();
+        for l in 0..nf {
+            for k in 0..nz {
+                for i in 0..nt {
+                    let (c, f) = (i + nt * k, m.g.film(i, k, l));
+                    let h = uniform.h[c];
+                    let e = (i + 1) % nt;
+                    let g_theta = p.oil_k * layer(h, uniform.h[e + nt * k]) * dz / dx;
+                    let fe = m.g.film(e, k, l);
+                    for (a, b) in [(f, fe), (fe, f)] {
+                        let v = entry(&m, a, b);
+                        assert!(
+                            close(-v, g_theta),
+                            "θ-face ({i}, {k}, {l}): {v} against −{g_theta}"
+                        );
+                    }
+                    if k + 1 < nz {
+                        let g_z = p.oil_k * layer(h, uniform.h[c + nt]) * dx / dz;
+                        let fn_ = m.g.film(i, k + 1, l);
+                        for (a, b) in [(f, fn_), (fn_, f)] {
+                            let v = entry(&m, a, b);
+                            assert!(close(-v, g_z), "z-face ({i}, {k}, {l}): {v} against −{g_z}");
+                        }
+                    }
+                    let cap = p.oil_density * p.oil_cp * g.area() * h / nf as f64 / dt;
+                    let (lo, hi) = (m.row_ptr[f], m.row_ptr[f + 1]);
+                    let sum: f64 = m.values[lo..hi].iter().sum();
+                    let diag = entry(&m, f, f);
+                    assert!(
+                        (sum - cap).abs() <= 1e-12 * diag,
+                        "film cell ({i}, {k}, {l}): row sum {sum} against the capacity {cap}"
+                    );
+                }
+            }
+        }
+    }
+
     /// The aggregates of the two-level preconditioner as documented at [`AGGREGATE`]: a shell or
     /// film cell of column (i, k) in block i/4 + ⌈n_θ/4⌉·(k/4), whatever its layer; the journal's
     /// cells of bore row k (the overhang rings with the end rows) and the journal-surface node
