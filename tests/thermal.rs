@@ -794,6 +794,90 @@ fn supply_temperature_reaches_the_film_through_the_inlet_cells() {
     assert!(shell_rise < 0.01 * mix_rise, "outer shell +{shell_rise} K");
 }
 
+/// Oil drawn in through the film's ends is at the supply temperature (docs/model.md §7, the
+/// module header: "oil drawn in through an end face (only with an inward axial pressure
+/// gradient) is at T_s"). A quiescent film (U = 0, uniform h = C) at a uniform sub-ambient
+/// gauge pressure −P: the only flow is the Poiseuille inflow through both ends, driven by the
+/// gradient P/(Δz/2) to the boundary's p = 0 half a cell away, ρ(P/(Δz/2))/(2η) ∫ζ(h − ζ)dζ Δx
+/// per column and layer (the profile of eq. 13), and it vanishes in the end rows at their own
+/// temperature (advective form). The supply is 10 K above the field, so the end rows warm and
+/// the oil carries heat in: the balance's oil term is Σ ṁc_p(T_cell − T_s) over the end faces
+/// (computed here from that reference flow and the solved field, to 1e-12 relative: the same
+/// products in another order), the step's balance closes (to 1e-9 of the heat brought in: the
+/// solver stops at 1e-12 of the step's power imbalance, about √n·1e-12 of the largest flow as
+/// in the steady balance test; measured 6e-11), the two ends mirror each other (the problem is
+/// symmetric in z; 1e-9 K, the solver's precision; measured 6e-14 K) and the end rows' oil
+/// warms a thousand times more than the middle rows', which get no supply oil, only what
+/// conduction brings them (measured 0.84 K against 7.4e-5 K).
+#[test]
+fn oil_drawn_in_through_the_ends_is_at_the_supply_temperature() {
+    let mut p = Params::default();
+    p.n_theta = 24;
+    p.n_z = 8;
+    p.n_r_shell = 2;
+    p.n_film = 4;
+    p.n_r_journal = 2;
+    p.oil_supply_temperature = p.ambient_temperature + 10.0;
+    let (g, mut m) = setup(&p);
+    let pmax = 2e4;
+    let mut f = Film::quiet(&p, &g);
+    f.p.iter_mut().for_each(|v| *v = -pmax);
+    let mut s = m.initial_state();
+    m.step(&mut s, &f.input(), 1e-3).unwrap();
+    let b = m.last_energy_balance();
+
+    let (nt, nz, nf, nc) = (g.n_theta, g.n_z, p.n_film, g.len());
+    let h = p.clearance;
+    let grad = pmax / (0.5 * g.dz);
+    let mut oil = 0.0;
+    for l in 0..nf {
+        let (a, bb) = (l as f64 * h / nf as f64, (l + 1) as f64 * h / nf as f64);
+        let pois = h * (bb * bb - a * a) / 2.0 - (bb.powi(3) - a.powi(3)) / 3.0;
+        let mdot = p.oil_density * grad / (2.0 * p.oil_viscosity) * pois * g.dx();
+        for i in 0..nt {
+            for k in [0, nz - 1] {
+                oil += mdot * p.oil_cp * (s.film[g.idx(i, k) + nc * l] - p.oil_supply_temperature);
+            }
+        }
+    }
+    eprintln!("{b:?}; reference oil term {oil:e} W");
+    assert!(oil < 0.0, "the supply oil brings heat in: {oil} W");
+    assert!(
+        (b.oil - oil).abs() <= 1e-12 * oil.abs(),
+        "oil term {} W against {oil} W",
+        b.oil
+    );
+    assert!(b.residual().abs() <= 1e-9 * oil.abs(), "{b:?}");
+    let (mut end, mut middle, mut asym) = (0.0f64, 0.0f64, 0.0f64);
+    for l in 0..nf {
+        for i in 0..nt {
+            for k in 0..nz {
+                let t = s.film[g.idx(i, k) + nc * l];
+                let mirror = s.film[g.idx(i, nz - 1 - k) + nc * l];
+                asym = asym.max((t - mirror).abs());
+                assert!(
+                    (t - mirror).abs() <= 1e-9,
+                    "({i}, {k}, {l}): {t} K, mirrored {mirror} K"
+                );
+                let rise = t - p.ambient_temperature;
+                if k == 0 || k + 1 == nz {
+                    end = end.max(rise);
+                } else {
+                    middle = middle.max(rise);
+                }
+            }
+        }
+    }
+    eprintln!(
+        "film rise: end rows {end:e} K, middle rows {middle:e} K; mirror {asym:e} K; residual {:e}",
+        b.residual() / oil
+    );
+    assert!(
+        end > 1e3 * middle,
+        "end rows +{end} K, middle rows +{middle} K"
+    );
+}
+
 /// The journal's axial cells: one per bore row, and one overhang cell at each end when the
 /// journal is longer than the bearing (layout `kj + n_zj j`, docs/model.md §7).
 #[test]
@@ -807,6 +891,95 @@ fn journal_cells_follow_the_documented_layout() {
         let (_, m) = setup(&p);
         assert_eq!(m.n_zj(), p.n_z + extra);
         assert_eq!(m.initial_state().journal.len(), m.n_zj() * p.n_r_journal);
+    }
+}
+
+/// Conduction in the journal (docs/model.md §7; module header): each journal cell of layer j
+/// (radii jΔr to (j + 1)Δr, Δr = R_J/n_r_journal) and axial cell of length Δz_kj (Δz, the
+/// overhang cells the overhang) holds ρc π((j+1)² − j²)Δr² Δz_kj; neighbouring layers exchange
+/// 2πkΔz_kj / ln(r_c,j+1/r_c,j) (the exact cylindrical conductance between the centre radii
+/// r_c = (j + ½)Δr), neighbouring axial cells k A_j / (½(Δz_a + Δz_b)) through the layer's
+/// annulus A_j, and the end cells lose heat to the ambient through the half cell in series with
+/// h_h A_j. Every cell but the surface layer's (which couples to the film through the
+/// surface node, not part of the state) must close its backward-Euler balance
+/// cap (T − T⁰)/Δt = Σ G (T_neighbour − T) with these conductances, after one 1 ms step from a
+/// field that differs by layer and axial cell (a quiescent film: no heat source), with the
+/// journal as long as the bearing and with an overhang (the overhang cells' length and their
+/// mixed centre distance). The solve stops at 1e-12 of the step's power imbalance: the balance
+/// closes to 1e-9 of the largest flow of the cell (measured 1.5e-11 and 2.8e-11).
+#[test]
+fn the_journal_conducts_radially_and_axially() {
+    for extra in [0.0, 3e-3] {
+        let mut p = Params::default();
+        p.n_theta = 16;
+        p.n_z = 4;
+        p.n_r_shell = 2;
+        p.n_film = 3;
+        p.n_r_journal = 4;
+        p.journal_length = p.bearing_width + extra;
+        let (g, mut m) = setup(&p);
+        let (nrj, nzj) = (p.n_r_journal, m.n_zj());
+        let t_inf = p.ambient_temperature;
+        let mut s = m.initial_state();
+        for j in 0..nrj {
+            for kj in 0..nzj {
+                s.journal[kj + nzj * j] = t_inf + 10.0 - 2.5 * j as f64 + (kj * kj) as f64;
+            }
+        }
+        let t0 = s.clone();
+        let f = Film::quiet(&p, &g);
+        let dt = 1e-3;
+        m.step(&mut s, &f.input(), dt).unwrap();
+
+        let (k, rho_c) = (p.journal_k, p.journal_density * p.journal_cp);
+        let dr = p.journal_radius() / nrj as f64;
+        let rc = |j: usize| (j as f64 + 0.5) * dr;
+        let annulus = |j: usize| PI * dr * dr * (((j + 1) * (j + 1) - j * j) as f64);
+        let over = 0.5 * extra;
+        let len = |kj: usize| {
+            if extra > 0.0 && (kj == 0 || kj + 1 == nzj) {
+                over
+            } else {
+                g.dz
+            }
+        };
+        let t = |kj: usize, j: usize| s.journal[kj + nzj * j];
+        let mut worst = 0.0f64;
+        for j in 0..nrj - 1 {
+            for kj in 0..nzj {
+                let here = t(kj, j);
+                let mut flows =
+                    vec![rho_c * annulus(j) * len(kj) / dt * (t0.journal[kj + nzj * j] - here)];
+                let radial = |a: usize, b: usize| 2.0 * PI * k * len(kj) / (rc(b) / rc(a)).ln();
+                flows.push(radial(j, j + 1) * (t(kj, j + 1) - here));
+                if j > 0 {
+                    flows.push(radial(j - 1, j) * (t(kj, j - 1) - here));
+                }
+                for nb in [kj.checked_sub(1), Some(kj + 1).filter(|&x| x < nzj)] {
+                    match nb {
+                        Some(b) => {
+                            let gz = k * annulus(j) / (0.5 * (len(kj) + len(b)));
+                            flows.push(gz * (t(b, j) - here));
+                        }
+                        None => {
+                            let (half, surf) = (
+                                k * annulus(j) / (0.5 * len(kj)),
+                                p.heat_transfer_coefficient * annulus(j),
+                            );
+                            flows.push(half * surf / (half + surf) * (t_inf - here));
+                        }
+                    }
+                }
+                let sum: f64 = flows.iter().sum();
+                let scale = flows.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+                worst = worst.max(sum.abs() / scale);
+                assert!(
+                    sum.abs() <= 1e-9 * scale,
+                    "overhang {extra}: journal cell ({kj}, {j}) balance {sum:e} W of flows {flows:?}"
+                );
+            }
+        }
+        eprintln!("overhang {extra} m: worst relative imbalance {worst:e}");
     }
 }
 
