@@ -996,14 +996,27 @@ fn reversed_shear_mirrors_the_temperature_field_about_the_hole() {
     let (g, mut m_pos) = setup(&p);
     let (_, mut m_neg) = setup(&p);
     let mut f = Film::quiet(&p, &g);
-    f.u = u_1000rpm(&p);
     let (mut s_pos, mut s_neg) = (m_pos.initial_state(), m_neg.initial_state());
-    for _ in 0..5 {
-        m_pos.step(&mut s_pos, &f.input(), 0.1).unwrap();
-    }
-    f.u = -f.u;
-    for _ in 0..5 {
-        m_neg.step(&mut s_neg, &f.input(), 0.1).unwrap();
+    // Each step's energy balance closes to BALANCE_TOL, as in
+    // `steady_state_energy_balance_closes` (measured 6e-11 of the generated power at worst):
+    // the oil term, evaluated from the face flows apart from the matrix, takes the branches of
+    // oil leaving and entering the hole either way too.
+    let mut worst_balance = 0.0f64;
+    for (m, s, sign) in [
+        (&mut m_pos, &mut s_pos, 1.0),
+        (&mut m_neg, &mut s_neg, -1.0),
+    ] {
+        f.u = sign * u_1000rpm(&p);
+        for _ in 0..5 {
+            m.step(s, &f.input(), 0.1).unwrap();
+            let b = m.last_energy_balance();
+            worst_balance = worst_balance.max(b.residual().abs() / b.generated);
+            assert!(
+                b.residual().abs() < BALANCE_TOL * b.generated,
+                "U {}: {b:?}",
+                f.u
+            );
+        }
     }
     let nc = g.len();
     let (mut t_pos, mut t_neg) = (vec![0.0; nc], vec![0.0; nc]);
@@ -1024,6 +1037,8 @@ fn reversed_shear_mirrors_the_temperature_field_about_the_hole() {
     // The field itself is not symmetric (the oil is carried downstream): the comparison has
     // something to see.
     assert!(asym > 1e-3, "asymmetry of one field {asym} K");
-    eprintln!("rise {rise} K, asymmetry {asym} K, mirror mismatch {worst} K");
+    eprintln!(
+        "rise {rise} K, asymmetry {asym} K, mirror mismatch {worst} K, balance {worst_balance:e}"
+    );
     assert!(worst < 1e-8, "mirror mismatch {worst} K (rise {rise} K)");
 }
