@@ -81,6 +81,18 @@ impl Film {
     }
 }
 
+/// The Table 5 parameters on a small grid (24 × 8 cells, 2 shell and journal layers, 4 film
+/// layers) for the tests that count flows cell by cell.
+fn small_grid() -> Params {
+    let mut p = Params::default();
+    p.n_theta = 24;
+    p.n_z = 8;
+    p.n_r_shell = 2;
+    p.n_film = 4;
+    p.n_r_journal = 2;
+    p
+}
+
 fn setup(p: &Params) -> (Grid, ThermalModel) {
     let g = Grid::new(p.n_theta, p.n_z, p.bearing_radius, p.bearing_width);
     let m = ThermalModel::new(p, &g).expect("thermal model");
@@ -650,12 +662,7 @@ fn leaking_film(p: &Params, g: &Grid, pmax: f64) -> Film {
 /// cells the Reynolds solve holds at the supply pressure.
 #[test]
 fn inlet_temperature_is_the_eq22_mix_of_supply_and_recirculation() {
-    let mut p = Params::default();
-    p.n_theta = 24;
-    p.n_z = 8;
-    p.n_r_shell = 2;
-    p.n_film = 4;
-    p.n_r_journal = 2;
+    let mut p = small_grid();
     p.oil_hole_diameter = 3e-3;
     p.oil_hole_angle = 97.5f64.to_radians(); // the centre of column 6
     p.oil_supply_temperature = p.ambient_temperature - 5.0;
@@ -743,12 +750,7 @@ fn inlet_temperature_is_the_eq22_mix_of_supply_and_recirculation() {
 /// inlet cells did not receive T_in, T_s would reach no cell at all.
 #[test]
 fn supply_temperature_reaches_the_film_through_the_inlet_cells() {
-    let mut p = Params::default();
-    p.n_theta = 24;
-    p.n_z = 8;
-    p.n_r_shell = 2;
-    p.n_film = 4;
-    p.n_r_journal = 2;
+    let mut p = small_grid();
     p.oil_hole_diameter = 3e-3;
     p.oil_hole_angle = 97.5f64.to_radians();
     let run = |ts: f64| {
@@ -811,12 +813,7 @@ fn supply_temperature_reaches_the_film_through_the_inlet_cells() {
 /// conduction brings them (measured 0.84 K against 7.4e-5 K).
 #[test]
 fn oil_drawn_in_through_the_ends_is_at_the_supply_temperature() {
-    let mut p = Params::default();
-    p.n_theta = 24;
-    p.n_z = 8;
-    p.n_r_shell = 2;
-    p.n_film = 4;
-    p.n_r_journal = 2;
+    let mut p = small_grid();
     p.oil_supply_temperature = p.ambient_temperature + 10.0;
     let (g, mut m) = setup(&p);
     let pmax = 2e4;

@@ -99,14 +99,13 @@ pub(crate) fn coarse_start(
     omega: f64,
 ) -> Option<[f64; 2]> {
     let mut cst = coarse.state.clone();
-    let cg = coarse.core.grid.clone();
-    restrict(fine, &cg, &st.eta, &mut cst.eta);
-    restrict(fine, &cg, &st.delta_tb, &mut cst.delta_tb);
+    restrict(fine, &coarse.core.grid, &st.eta, &mut cst.eta);
+    restrict(fine, &coarse.core.grid, &st.delta_tb, &mut cst.delta_tb);
     restrict_axial(fine.n_z, &st.delta_tj, &mut cst.delta_tj);
     cst.delta_e.iter_mut().for_each(|v| *v = 0.0);
     cst.time = st.time;
     let (pos, _) = coarse.equilibrium_point(&mut cst, load, omega).ok()?;
-    prolong(&cg, fine, &cst.p, &mut st.p);
+    prolong(&coarse.core.grid, fine, &cst.p, &mut st.p);
     Some(pos)
 }
 
