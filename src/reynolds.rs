@@ -1236,4 +1236,134 @@ mod tests {
         assert_eq!(run(&rough, 0.0), Ok(()));
         assert_eq!(run(&rough, -2e-6), Ok(()));
     }
+
+    /// The active-set thresholds are relative to the problem's own scales (the largest
+    /// pressure, the largest source): Reynolds' equation is linear in the surface speed, so
+    /// the wedge's solution at 1e-3, 10 and 1e4 m/s, each from the all-cavitated start (every
+    /// pressurised cell has to be freed), is the same field scaled by the speed — the same
+    /// cavitation set, the same number of active-set iterations and the pressures to 1e-12 of
+    /// the largest (round-off of the scaled arithmetic, measured at most 4e-16). Thresholds in
+    /// absolute units would free no cell at the lowest speed or flip cells on round-off at the
+    /// highest.
+    #[test]
+    fn the_solution_scales_with_the_speed_over_seven_decades() {
+        let (g, f, mut s) = wedge();
+        let n = g.len();
+        let solve = |s: &mut ReynoldsSolver, u: f64| {
+            let (mut p, mut rhs) = (vec![0.0; n], vec![0.0; n]);
+            let stats = s.solve(&f, u, &mut p, &mut rhs).unwrap();
+            (p, stats.iterations)
+        };
+        let (p10, it10) = solve(&mut s, 10.0);
+        let p_max = p10.iter().cloned().fold(0.0, f64::max);
+        assert!(p_max > 0.0 && it10 >= 2, "the start is not the solution");
+        for u in [1e-3, 1e4] {
+            let (p, it) = solve(&mut s, u);
+            assert_eq!(it, it10, "active-set iterations at {u} m/s");
+            for c in 0..n {
+                let scaled = p[c] * 10.0 / u;
+                assert_eq!(scaled == 0.0, p10[c] == 0.0, "cell {c}'s set at {u} m/s");
+                assert!(
+                    (scaled - p10[c]).abs() <= 1e-12 * p_max,
+                    "cell {c} at {u} m/s: {scaled} against {}",
+                    p10[c]
+                );
+            }
+        }
+    }
+
+    /// A cavitated cell whose residual is exactly zero — inside a stretch of uniform gap in the
+    /// cavitated zone, where no Couette flow is lost or gained and every neighbour is at zero
+    /// pressure — is a degenerate cell of the complementarity problem (p = 0 and w = 0): it
+    /// stays cavitated, so a solve warm-started from its own solution ends in one active-set
+    /// iteration (one factorisation) with the same field bit for bit. A test that admitted
+    /// w = 0 as inflow would free those cells and take a second iteration.
+    #[test]
+    fn a_cavitated_cell_with_zero_residual_stays_cavitated() {
+        let (g, mut f, _) = wedge();
+        let n = g.len();
+        // The gap rises through the diverging half (i = 8…15); columns 11…14 held at the gap
+        // of column 11, so the faces between columns 11 and 14 carry the same Couette flow.
+        for k in 0..g.n_z {
+            let c11 = g.idx(11, k);
+            for i in 12..=14 {
+                let c = g.idx(i, k);
+                f.kx[c] = f.kx[c11];
+                f.kz[c] = f.kz[c11];
+                f.couette[c] = f.couette[c11];
+            }
+        }
+        let mut s = ReynoldsSolver::new(&g, &[]).unwrap();
+        let (mut p, mut rhs) = (vec![1.0; n], vec![0.0; n]);
+        s.solve(&f, 10.0, &mut p, &mut rhs).unwrap();
+        for k in 0..g.n_z {
+            for i in 12..=13 {
+                let c = g.idx(i, k);
+                assert_eq!((p[c], s.residual()[c]), (0.0, 0.0), "cell ({i}, {k})");
+            }
+        }
+        let mut p_again = p.clone();
+        let stats = s.solve(&f, 10.0, &mut p_again, &mut rhs).unwrap();
+        assert_eq!(stats.iterations, 1);
+        assert_eq!(p_again, p);
+    }
+
+    /// A free cell whose exact pressure is zero (it sits on the free boundary) gets a pressure
+    /// of round-off size and either sign from the factorisation. Constructed on a ring of
+    /// eight cells: cell 3 alone is free, its west neighbour held at +a and its east one at
+    /// −a·G_w/G_e (G the two face conductances), so that their inflows cancel in exact
+    /// arithmetic; 24 choices of the three cells' conductances. In each: the round-off stays
+    /// within the relative threshold (1e-13 of the largest pressure), so the cell stays free
+    /// and the solve ends in one active-set iteration; a negative one is set to exactly zero
+    /// (no negative pressure leaves a solve) and the held cells keep their values, the
+    /// negative one included. The unconstrained solve (the same factorisation) shows the raw
+    /// values: some of the cases must give a negative one, or the clean-up would go untested.
+    #[test]
+    fn a_free_boundary_cell_keeps_its_set_and_loses_its_round_off() {
+        let g = Grid::new(8, 1, 0.05, 0.05);
+        let n = g.len();
+        let a = 2.0e6;
+        let mut negative_before = 0;
+        for case in 0..24 {
+            let x = case as f64;
+            let kx = [1.0 + 0.37 * x, 0.3 + 0.113 * x * x, 2.0 + (0.7 * x).sin()];
+            let mut f = FilmCoeffs::new(n);
+            for c in 0..n {
+                f.kx[c] = 1e-12;
+                f.kz[c] = 1e-12;
+                f.couette[c] = 3e-5;
+            }
+            for (j, c) in [2, 3, 4].into_iter().enumerate() {
+                f.kx[c] = kx[j] * 1e-12;
+            }
+            let v_east = -a * harmonic(kx[0], kx[1]) / harmonic(kx[1], kx[2]);
+            let held: Vec<(usize, f64)> = (0..n)
+                .filter(|&c| c != 3)
+                .map(|c| {
+                    let v = match c {
+                        2 => a,
+                        4 => v_east,
+                        _ => 0.0,
+                    };
+                    (c, v)
+                })
+                .collect();
+            let mut s = ReynoldsSolver::new(&g, &held).unwrap();
+            let mut raw = vec![0.0; n];
+            s.solve_unconstrained(&f, 0.0, &mut raw).unwrap();
+            assert!(raw[3].abs() <= 1e-13 * a, "case {case}: {}", raw[3]);
+            if raw[3] < 0.0 {
+                negative_before += 1;
+            }
+            let (mut p, mut rhs) = (vec![1.0; n], vec![0.0; n]);
+            let stats = s.solve(&f, 0.0, &mut p, &mut rhs).unwrap();
+            assert_eq!(stats.iterations, 1, "case {case}");
+            assert!(!s.active[3], "case {case}: cell 3 cavitated");
+            assert_eq!(p[3], raw[3].max(0.0), "case {case}");
+            for &(c, v) in &held {
+                assert_eq!(p[c], v, "case {case}: held cell {c}");
+            }
+        }
+        assert!(negative_before >= 3, "{negative_before} of 24 negative");
+    }
 }
