@@ -849,12 +849,11 @@ impl Geom {
                     } else if k == nz {
                         q += (-mf).max(0.0) * (t[self.film(i, nz - 1, m)] - self.t_s);
                     } else {
+                        // Upwind from either side the same: ṁ > 0 carries T_s into the north
+                        // cell, ṁ(T_n − T_s); ṁ < 0 carries T_n into the south one,
+                        // −ṁ(T_s − T_n), the same number (no oil hole between rows).
                         let (ts, tn) = (t[self.film(i, k - 1, m)], t[self.film(i, k, m)]);
-                        q += if mf > 0.0 {
-                            mf * (tn - ts)
-                        } else {
-                            -mf * (ts - tn)
-                        };
+                        q += mf * (tn - ts);
                     }
                 }
             }
@@ -1530,6 +1529,12 @@ mod tests {
             );
             let rings = if extra > 0.0 { p.n_z + 2 } else { p.n_z };
             assert_eq!(s.journal.len(), p.n_r_journal * rings, "overhang {extra}");
+            // The linear system: every state cell and one journal-surface node per bore row.
+            assert_eq!(
+                m.n_unknowns(),
+                s.shell.len() + s.film.len() + s.journal.len() + p.n_z,
+                "overhang {extra}"
+            );
         }
     }
 
