@@ -1778,6 +1778,96 @@ mod tests {
         assert_eq!(series(5.0, 0.0), 0.0);
     }
 
+    /// The face mass flows that carry the oil's heat are the film's own flows: through a θ face
+    /// ρ Δz (U h_f/2 − h_f³/12 · (φ_x/η)_f · ∂p/∂x), through a z face ρ Δx (−h_f³/12 ·
+    /// (φ_z/η)_f · ∂p/∂z), summed over the layers, with face values the mean of the two cells'
+    /// h and φ/η (at the film's ends p = 0 half a cell out, the cell's own h and φ/η). A film
+    /// whose gap, pressure, viscosity and the two flow factors all vary from cell to cell, so
+    /// that a coefficient swapped, inverted or left out shows; to 1e-12 of the largest face flow
+    /// (round-off of the layer sums).
+    #[test]
+    fn face_flows_are_the_films_couette_and_pressure_flows() {
+        let (p, g, mut m) = model();
+        let (nt, nz, nf) = (g.n_theta, g.n_z, p.n_film);
+        let n = g.len();
+        let cell = |c: usize| (c % nt) as f64 + 0.37 * (c / nt) as f64;
+        let h: Vec<f64> = (0..n)
+            .map(|c| p.clearance * (1.0 + 0.6 * cell(c).sin()))
+            .collect();
+        let pr: Vec<f64> = (0..n)
+            .map(|c| 2e6 * (1.5 + (0.8 * cell(c)).cos()))
+            .collect();
+        let eta: Vec<f64> = (0..n)
+            .map(|c| 0.02 + 0.01 * (1.3 * cell(c)).sin())
+            .collect();
+        let phi_x: Vec<f64> = (0..n).map(|c| 0.9 + 0.2 * (0.5 * cell(c)).cos()).collect();
+        let phi_z: Vec<f64> = (0..n).map(|c| 1.2 + 0.3 * (0.7 * cell(c)).sin()).collect();
+        let zeros = vec![0.0; n];
+        let u = 4.0;
+        let film = FilmInput {
+            h: &h,
+            p: &pr,
+            eta: &eta,
+            phi_x: &phi_x,
+            phi_z: &phi_z,
+            u,
+            q_contact: &zeros,
+        };
+        m.prepare(&film);
+        let rho = p.oil_density;
+        let dx = p.bearing_radius * 2.0 * PI / nt as f64;
+        let dz = p.bearing_width / nz as f64;
+        let (fx, fz) = (|c: usize| phi_x[c] / eta[c], |c: usize| phi_z[c] / eta[c]);
+        let mut expected_th = vec![0.0; nt * nz];
+        let mut expected_z = vec![0.0; nt * (nz + 1)];
+        for k in 0..nz {
+            for i in 0..nt {
+                let (c, e) = (i + nt * k, (i + 1) % nt + nt * k);
+                let hf = 0.5 * (h[c] + h[e]);
+                let dpdx = (pr[e] - pr[c]) / dx;
+                expected_th[c] =
+                    rho * dz * (u * hf / 2.0 - hf.powi(3) / 12.0 * 0.5 * (fx(c) + fx(e)) * dpdx);
+                let (hf, coef, dpdz) = if k == 0 {
+                    (h[c], fz(c), pr[c] / (0.5 * dz))
+                } else {
+                    let s = c - nt;
+                    (
+                        0.5 * (h[c] + h[s]),
+                        0.5 * (fz(c) + fz(s)),
+                        (pr[c] - pr[s]) / dz,
+                    )
+                };
+                expected_z[i + nt * k] = -rho * dx * hf.powi(3) / 12.0 * coef * dpdz;
+            }
+        }
+        for i in 0..nt {
+            let c = i + nt * (nz - 1);
+            expected_z[i + nt * nz] =
+                -rho * dx * h[c].powi(3) / 12.0 * fz(c) * (-pr[c] / (0.5 * dz));
+        }
+        let scale = expected_th
+            .iter()
+            .chain(&expected_z)
+            .fold(0.0f64, |a, &b| a.max(b.abs()));
+        for (f, want) in expected_th.iter().enumerate() {
+            let got: f64 = (0..nf).map(|l| m.w.m_th[f + nt * nz * l]).sum();
+            assert!(
+                (got - want).abs() <= 1e-12 * scale,
+                "θ face {f}: {got} against {want}"
+            );
+        }
+        for (f, want) in expected_z.iter().enumerate() {
+            let got: f64 = (0..nf).map(|l| m.w.m_z[f + nt * (nz + 1) * l]).sum();
+            assert!(
+                (got - want).abs() <= 1e-12 * scale,
+                "z face {f}: {got} against {want}"
+            );
+        }
+        // The axial flows are not negligible beside the circumferential ones in this film.
+        let max_z = expected_z.iter().fold(0.0f64, |a, &b| a.max(b.abs()));
+        assert!(max_z > 0.1 * scale, "{max_z} against {scale}");
+    }
+
     /// The film layer integrals sum to the whole-film flows U h/2 and h³/6.
     #[test]
     fn layer_integrals_sum_to_film_flow() {

@@ -581,6 +581,19 @@ fn bad_input_is_refused_and_leaves_the_state_unchanged() {
         .unwrap_err()
         .contains("h[7]"));
     f.h[7] = p.clearance;
+    // A negative flow factor is refused, by name and cell.
+    f.phi_x[5] = -1e-3;
+    assert!(m
+        .step(&mut s, &f.input(), 1e-3)
+        .unwrap_err()
+        .contains("phi_x[5]"));
+    f.phi_x[5] = 0.9;
+    f.phi_z[2] = -1e-3;
+    assert!(m
+        .step(&mut s, &f.input(), 1e-3)
+        .unwrap_err()
+        .contains("phi_z[2]"));
+    f.phi_z[2] = 0.9;
     let short = vec![0.0; 3];
     let bad = FilmInput {
         p: &short,
@@ -597,6 +610,11 @@ fn bad_input_is_refused_and_leaves_the_state_unchanged() {
     let mut p2 = p.clone();
     p2.journal_length = 0.5 * p.bearing_width;
     assert!(ThermalModel::new(&p2, &g).is_err());
+    // Flow factors of exactly 0 (no pressure flow through a cell, the limit of a closed gap)
+    // are valid input.
+    f.phi_x[5] = 0.0;
+    f.phi_z[2] = 0.0;
+    m.step(&mut s, &f.input(), 1e-3).unwrap();
 }
 
 // ---------------------------------------------------------------- outputs
