@@ -510,7 +510,10 @@ mod tests {
     /// two-level form far fewer (measured 43 → 11; bounds: at most half, and at most 16, which
     /// a coarse correction subtracted instead of added exceeds: measured 20 with it), and a
     /// solve that switches after TWO_LEVEL_AFTER iterations in between (21: 12 + 9), all to the
-    /// solution.
+    /// solution. The counts are those of BiCGSTAB's recurrences (van der Vorst 1992): ILU(0)
+    /// alone at most 48 and the switched solve at most 24 (measured 43 and 21; the margin is
+    /// for round-off in another build), which a wrong direction update exceeds (β with α·ω
+    /// instead of α/ω: measured 110 and 28).
     #[test]
     fn the_two_level_preconditioner_cuts_the_iterations_of_a_long_step() {
         let n = 48;
@@ -541,6 +544,7 @@ mod tests {
         assert_eq!((tl_off, tl_on), (0, it_on));
         assert!(2 * it_on <= it_off, "{it_on} against {it_off}");
         assert!(it_on <= 16, "{it_on}");
+        assert!(it_off <= 48 && it_sw <= 24, "{it_off}, {it_sw}");
         assert_eq!(it_sw - tl_sw, TWO_LEVEL_AFTER);
         assert!(it_sw < it_off, "{it_sw} against {it_off}");
         // condition ~1e4 × tolerance 1e-10
