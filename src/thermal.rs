@@ -1055,9 +1055,9 @@ impl ThermalModel {
                     let (ic, ip) = layer_integrals(hf, a, b);
                     w.m_th[c + nt * nz * m] = rho * dz * (u * ic - gx * ip);
                 }
-                // z face below row k
+                // z face below row k (at k = 0 the film's end, p = 0 half a cell out)
                 let (hf, gz) = if k == 0 {
-                    (h, fz(c) * (p[c] - 0.0) / (0.5 * dz) / 2.0)
+                    (h, fz(c) * p[c] / (0.5 * dz) / 2.0)
                 } else {
                     let s = c - nt;
                     (
@@ -1080,10 +1080,11 @@ impl ThermalModel {
                 }
                 // viscous dissipation (cell-centred gradients)
                 let px = (p[e] - p[wst]) / (2.0 * dx);
+                // (in the end rows: from the end, p = 0 half a cell out, to the next centre)
                 let pz = if nz == 1 {
                     0.0
                 } else if k == 0 {
-                    (p[c + nt] - 0.0) / (1.5 * dz)
+                    p[c + nt] / (1.5 * dz)
                 } else if k + 1 == nz {
                     (0.0 - p[c - nt]) / (1.5 * dz)
                 } else {

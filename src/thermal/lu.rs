@@ -56,12 +56,6 @@ impl LuSolver {
         })
     }
 
-    /// Dimension of the system.
-    #[allow(dead_code)] // used by the tests; kept for API symmetry
-    pub fn n(&self) -> usize {
-        self.n
-    }
-
     /// Position of entry (i, j) in [`LuSolver::values`], if in the pattern.
     #[allow(dead_code)] // used by the tests
     pub fn position(&self, i: usize, j: usize) -> Option<usize> {
