@@ -237,18 +237,20 @@ impl Krylov {
                 let lik = self.ilu[q] / self.ilu[self.diag[k]];
                 self.ilu[q] = lik;
                 for qk in self.diag[k] + 1..rp[k + 1] {
+                    // Row i's own entries only (the fill outside the pattern is dropped).
                     let pos = self.marker[ci[qk]];
-                    if pos != usize::MAX && pos >= lo && pos < hi {
+                    if pos != usize::MAX {
                         self.ilu[pos] -= lik * self.ilu[qk];
                     }
                 }
             }
+            // The markers are cleared before any return, so that they only ever hold row i's.
+            for q in lo..hi {
+                self.marker[ci[q]] = usize::MAX;
+            }
             let d = self.ilu[self.diag[i]];
             if !(d.is_finite() && d != 0.0) {
                 return Err(format!("ILU(0): pivot {d} at row {i}"));
-            }
-            for q in lo..hi {
-                self.marker[ci[q]] = usize::MAX;
             }
         }
         Ok(())
@@ -480,6 +482,66 @@ mod tests {
             .map(|q| (q % n) / 4 + nb * ((q / n) / 4))
             .collect();
         (rp, ci, a, agg)
+    }
+
+    /// ILU(0)'s defining property: L U equals A on A's pattern (L unit lower, U upper, both on
+    /// the pattern), to round-off (1e-14 of the largest entry); off the pattern L U has the fill
+    /// that the full LU would keep, so the test is of an incomplete factorisation. On a
+    /// non-symmetric 2-D matrix (the west and south couplings 1.3 times the east and north),
+    /// 6 × 6 cells. A zero, NaN or infinite pivot is refused, and a factorisation after a
+    /// refused one is that of a fresh solver bit for bit.
+    #[test]
+    fn ilu0_reproduces_the_matrix_on_its_pattern() {
+        let m = 6;
+        let (rp, ci, mut a, _) = diffusion(m, 1.0);
+        let n = m * m;
+        for i in 0..n {
+            for q in rp[i]..rp[i + 1] {
+                if ci[q] < i {
+                    a[q] *= 1.3;
+                }
+            }
+        }
+        let mut k = Krylov::new(&rp, &ci).unwrap();
+        k.factorize(&a).unwrap();
+        let (mut l, mut u) = (vec![0.0; n * n], vec![0.0; n * n]);
+        for i in 0..n {
+            l[i * n + i] = 1.0;
+            for q in rp[i]..rp[i + 1] {
+                let j = ci[q];
+                if j < i {
+                    l[i * n + j] = k.ilu[q];
+                } else {
+                    u[i * n + j] = k.ilu[q];
+                }
+            }
+        }
+        let lu = |i: usize, j: usize| (0..n).map(|q| l[i * n + q] * u[q * n + j]).sum::<f64>();
+        let mut fill = 0;
+        for i in 0..n {
+            let row = &ci[rp[i]..rp[i + 1]];
+            for j in 0..n {
+                match row.binary_search(&j) {
+                    Ok(p) => {
+                        let want = a[rp[i] + p];
+                        assert!((lu(i, j) - want).abs() <= 1e-14 * 5.0, "({i}, {j})");
+                    }
+                    Err(_) if lu(i, j).abs() > 1e-3 => fill += 1,
+                    Err(_) => {}
+                }
+            }
+        }
+        assert!(fill >= n, "{fill} fill entries dropped");
+        let fresh = k.ilu.clone();
+        // The first row's pivot is its diagonal; a NaN or infinite one makes the pivot so.
+        for (row, bad) in [(0, 0.0), (n / 2, f64::NAN), (n - 1, f64::INFINITY)] {
+            let mut b = a.clone();
+            b[k.diag[row]] = bad;
+            let e = k.factorize(&b).unwrap_err();
+            assert!(e.contains(&format!("pivot {bad} at row {row}")), "{e}");
+            k.factorize(&a).unwrap();
+            assert_eq!(k.ilu, fresh);
+        }
     }
 
     /// The coarse level is exact on its own space: for r = A R y (y one value per aggregate)
