@@ -588,20 +588,26 @@ mod tests {
         let mut k = Krylov::new(&rp, &ci).unwrap();
         k.set_aggregates(agg).unwrap();
         k.factorize(&a).unwrap();
-        let mut run = |two_level: bool, long_step: bool| {
+        let mut run = |two_level: bool, long_step: bool, scale: f64| {
             k.two_level = two_level;
             let mut x = vec![0.0; n * n];
-            k.solve(&a, &b, &mut x, 1e-10, 400, long_step).unwrap();
+            let bs: Vec<f64> = b.iter().map(|v| v * scale).collect();
+            k.solve(&a, &bs, &mut x, 1e-10, 400, long_step).unwrap();
             let err = x
                 .iter()
                 .zip(&xs)
-                .map(|(p, q)| (p - q).abs())
+                .map(|(p, q)| (p / scale - q).abs())
                 .fold(0.0, f64::max);
             (k.iterations, k.two_level_iterations, err)
         };
-        let (it_off, tl_off, e_off) = run(false, true);
-        let (it_on, tl_on, e_on) = run(true, true);
-        let (it_sw, tl_sw, e_sw) = run(true, false);
+        let (it_off, tl_off, e_off) = run(false, true, 1.0);
+        let (it_on, tl_on, e_on) = run(true, true, 1.0);
+        let (it_sw, tl_sw, e_sw) = run(true, false, 1.0);
+        // The switch and the tolerance are relative to ‖b‖: b and x scaled by 1e-6 take the
+        // same iterations.
+        let (it_small, tl_small, e_small) = run(true, false, 1e-6);
+        assert_eq!((it_small, tl_small), (it_sw, tl_sw));
+        assert!(e_small < 1e-5, "{e_small}");
         eprintln!("iterations: ILU(0) {it_off}, two-level {it_on}, switched {it_sw} ({tl_sw})");
         assert_eq!((tl_off, tl_on), (0, it_on));
         assert!(2 * it_on <= it_off, "{it_on} against {it_off}");
@@ -629,6 +635,18 @@ mod tests {
         k.set_aggregates(agg).unwrap();
         k.factorize(&a).unwrap();
         k.two_level = true;
+        // Capped within the ILU(0) phase (10 < TWO_LEVEL_AFTER): no two-level iteration is
+        // left, so the coarse matrix is not factorised for it; without aggregates (ILU(0)
+        // only) the same.
+        let mut x = vec![0.0; n * n];
+        assert!(k.solve(&a, &b, &mut x, 1e-10, 10, false).is_err());
+        assert_eq!((k.iterations, k.two_level_iterations), (10, 0));
+        assert!(!k.coarse.as_ref().unwrap().ready);
+        let mut plain = Krylov::new(&rp, &ci).unwrap();
+        plain.factorize(&a).unwrap();
+        let mut x = vec![0.0; n * n];
+        let e = plain.solve(&a, &b, &mut x, 1e-10, 10, false).unwrap_err();
+        assert!(e.contains("after 10 iterations"), "{e}");
         for (cap, long_step, after_switch) in [(5, true, 5), (15, false, 3)] {
             let mut x = vec![0.0; n * n];
             let e = k.solve(&a, &b, &mut x, 1e-10, cap, long_step).unwrap_err();
