@@ -1899,6 +1899,81 @@ mod tests {
         assert_eq!(m.row_ptr.len(), m.g.n + 1);
     }
 
+    /// Viscous heat per layer is the shear work ∫ η (u_ζ² + w_ζ²) dζ over the layer (times the
+    /// cell area) of the smooth film's velocity profiles, journal at ζ = 0:
+    /// u = U(1 − ζ/h) − (∂p/∂x / 2η) ζ(h − ζ), w = −(∂p/∂z / 2η) ζ(h − ζ), integrated here by
+    /// Simpson's rule (exact for the quadratic integrand). The Couette–Poiseuille cross term
+    /// moves heat between the layers and sums to zero over the film, so only a layer-by-layer
+    /// check sees it. The gradients are cell-centred; in the end rows from the film's end
+    /// (p = 0 half a cell out) to the next centre. Gap, pressure and viscosity vary by cell;
+    /// flow factors 1; to 1e-12 of the cell's total (round-off).
+    #[test]
+    fn viscous_heat_per_layer_is_the_shear_work_of_the_velocity_profiles() {
+        let (p, g, mut m) = model();
+        let (nt, nz, nf) = (g.n_theta, g.n_z, p.n_film);
+        let nc = g.len();
+        let cell = |c: usize| (c % nt) as f64 + 0.41 * (c / nt) as f64;
+        let h: Vec<f64> = (0..nc)
+            .map(|c| p.clearance * (1.0 + 0.5 * cell(c).sin()))
+            .collect();
+        let pr: Vec<f64> = (0..nc)
+            .map(|c| 3e6 * (1.2 + (0.9 * cell(c)).cos()))
+            .collect();
+        let eta: Vec<f64> = (0..nc)
+            .map(|c| 0.02 + 0.01 * (1.7 * cell(c)).cos())
+            .collect();
+        let (ones, zeros) = (vec![1.0; nc], vec![0.0; nc]);
+        let u = 3.0;
+        let film = FilmInput {
+            h: &h,
+            p: &pr,
+            eta: &eta,
+            phi_x: &ones,
+            phi_z: &ones,
+            u,
+            q_contact: &zeros,
+        };
+        m.prepare(&film);
+        let (dx, dz) = (g.dx(), g.dz);
+        let mut asymmetry = 0.0f64;
+        for k in 0..nz {
+            for i in [0, 5, 11] {
+                let c = g.idx(i, k);
+                let (w, e) = g.west_east(i);
+                let px = (pr[g.idx(e, k)] - pr[g.idx(w, k)]) / (2.0 * dx);
+                let pz = match k {
+                    0 => pr[c + nt] / (1.5 * dz),
+                    _ if k + 1 == nz => -pr[c - nt] / (1.5 * dz),
+                    _ => (pr[c + nt] - pr[c - nt]) / (2.0 * dz),
+                };
+                let (hc, ec) = (h[c], eta[c]);
+                let work = |z: f64| {
+                    let du = -u / hc - px / (2.0 * ec) * (hc - 2.0 * z);
+                    let dw = -pz / (2.0 * ec) * (hc - 2.0 * z);
+                    ec * (du * du + dw * dw)
+                };
+                let layers: Vec<f64> = (0..nf)
+                    .map(|l| {
+                        let (a, b) = (l as f64 * hc / nf as f64, (l + 1) as f64 * hc / nf as f64);
+                        g.area() * (b - a) / 6.0 * (work(a) + 4.0 * work(0.5 * (a + b)) + work(b))
+                    })
+                    .collect();
+                let total: f64 = layers.iter().sum();
+                for (l, want) in layers.iter().enumerate() {
+                    let got = m.w.q_visc[c + nc * l];
+                    assert!(
+                        (got - want).abs() <= 1e-12 * total,
+                        "cell ({i}, {k}) layer {l}: {got} against {want}"
+                    );
+                }
+                asymmetry = asymmetry.max((layers[0] - layers[nf - 1]).abs() / total);
+            }
+        }
+        // The cross term matters in this film: in some cells the journal-side layer takes
+        // more than a tenth of the cell's heat more (or less) than the bore-side one.
+        assert!(asymmetry > 0.1, "{asymmetry}");
+    }
+
     /// Viscous heat per cell sums over the layers to the film total of docs/model.md §7 hΦ_L·A.
     #[test]
     fn viscous_heat_sums_to_film_total() {
