@@ -687,6 +687,12 @@ mod tests {
         }
         c.factorize(&a, &rp, &ci).unwrap();
         assert!(c.ready);
+        // A zero pivot is refused by itself, not only through the NaN it would make later:
+        // one aggregate, so the zero is the only pivot.
+        let mut one = Coarse::new(vec![0; rp.len() - 1]).unwrap();
+        let zeros = vec![0.0; a.len()];
+        let e = one.factorize(&zeros, &rp, &ci).unwrap_err();
+        assert!(e.contains("coarse pivot 0 at 0"), "{e}");
     }
 
     #[test]
