@@ -758,6 +758,19 @@ fn inlet_temperature_is_the_eq22_mix_of_supply_and_recirculation() {
     );
     // The mix differs from both of its ingredients (this case is not degenerate).
     assert!(t_in > p.oil_supply_temperature + 0.5 && t_in < t_r - 0.5);
+    // Without pressure there is no side leakage to replace: the hole takes recirculated oil
+    // only, T_in = T_r (the same inflow and start-of-step field as above), not T_s.
+    let mut s0 = before.clone();
+    m.step(&mut s0, &leaking_film(&p, &g, 0.0).input(), 1e-3)
+        .unwrap();
+    let b0 = m.last_energy_balance();
+    assert_eq!(b0.supply_flow, 0.0, "{b0:?}");
+    assert!((b0.recirculation_flow / q_r - 1.0).abs() < 1e-12, "{b0:?}");
+    assert!(
+        (b0.inlet_temperature - t_r).abs() < 1e-12 * t_r,
+        "T_in {} vs T_r {t_r}",
+        b0.inlet_temperature
+    );
 }
 
 /// The mixed oil is what enters the hole cells: raising the supply temperature by 10 K raises
