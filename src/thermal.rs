@@ -1779,6 +1779,28 @@ mod tests {
         assert_eq!(series(5.0, 0.0), 0.0);
     }
 
+    /// A phase per bore cell that no two cells share (column plus a fraction of the row).
+    fn phase(g: &Grid, c: usize) -> f64 {
+        (c % g.n_theta) as f64 + 0.37 * (c / g.n_theta) as f64
+    }
+
+    /// Gap, pressure and viscosity that vary smoothly from cell to cell with no symmetry a
+    /// swapped or left-out coefficient could hide behind: h within ±60 % of the clearance,
+    /// p from 1 to 5 MPa, η from 0.01 to 0.03 Pa s.
+    fn varied_fields(p: &Params, g: &Grid) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+        let n = g.len();
+        let h = (0..n)
+            .map(|c| p.clearance * (1.0 + 0.6 * phase(g, c).sin()))
+            .collect();
+        let pr = (0..n)
+            .map(|c| 2e6 * (1.5 + (0.8 * phase(g, c)).cos()))
+            .collect();
+        let eta = (0..n)
+            .map(|c| 0.02 + 0.01 * (1.3 * phase(g, c)).sin())
+            .collect();
+        (h, pr, eta)
+    }
+
     /// The face mass flows that carry the oil's heat are the film's own flows: through a θ face
     /// ρ Δz (U h_f/2 − h_f³/12 · (φ_x/η)_f · ∂p/∂x), through a z face ρ Δx (−h_f³/12 ·
     /// (φ_z/η)_f · ∂p/∂z), summed over the layers, with face values the mean of the two cells'
@@ -1791,18 +1813,13 @@ mod tests {
         let (p, g, mut m) = model();
         let (nt, nz, nf) = (g.n_theta, g.n_z, p.n_film);
         let n = g.len();
-        let cell = |c: usize| (c % nt) as f64 + 0.37 * (c / nt) as f64;
-        let h: Vec<f64> = (0..n)
-            .map(|c| p.clearance * (1.0 + 0.6 * cell(c).sin()))
+        let (h, pr, eta) = varied_fields(&p, &g);
+        let phi_x: Vec<f64> = (0..n)
+            .map(|c| 0.9 + 0.2 * (0.5 * phase(&g, c)).cos())
             .collect();
-        let pr: Vec<f64> = (0..n)
-            .map(|c| 2e6 * (1.5 + (0.8 * cell(c)).cos()))
+        let phi_z: Vec<f64> = (0..n)
+            .map(|c| 1.2 + 0.3 * (0.7 * phase(&g, c)).sin())
             .collect();
-        let eta: Vec<f64> = (0..n)
-            .map(|c| 0.02 + 0.01 * (1.3 * cell(c)).sin())
-            .collect();
-        let phi_x: Vec<f64> = (0..n).map(|c| 0.9 + 0.2 * (0.5 * cell(c)).cos()).collect();
-        let phi_z: Vec<f64> = (0..n).map(|c| 1.2 + 0.3 * (0.7 * cell(c)).sin()).collect();
         let zeros = vec![0.0; n];
         let u = 4.0;
         let film = FilmInput {
@@ -1912,16 +1929,7 @@ mod tests {
         let (p, g, mut m) = model();
         let (nt, nz, nf) = (g.n_theta, g.n_z, p.n_film);
         let nc = g.len();
-        let cell = |c: usize| (c % nt) as f64 + 0.41 * (c / nt) as f64;
-        let h: Vec<f64> = (0..nc)
-            .map(|c| p.clearance * (1.0 + 0.5 * cell(c).sin()))
-            .collect();
-        let pr: Vec<f64> = (0..nc)
-            .map(|c| 3e6 * (1.2 + (0.9 * cell(c)).cos()))
-            .collect();
-        let eta: Vec<f64> = (0..nc)
-            .map(|c| 0.02 + 0.01 * (1.7 * cell(c)).cos())
-            .collect();
+        let (h, pr, eta) = varied_fields(&p, &g);
         let (ones, zeros) = (vec![1.0; nc], vec![0.0; nc]);
         let u = 3.0;
         let film = FilmInput {

@@ -582,18 +582,20 @@ fn bad_input_is_refused_and_leaves_the_state_unchanged() {
         .contains("h[7]"));
     f.h[7] = p.clearance;
     // A negative flow factor is refused, by name and cell.
-    f.phi_x[5] = -1e-3;
-    assert!(m
-        .step(&mut s, &f.input(), 1e-3)
-        .unwrap_err()
-        .contains("phi_x[5]"));
-    f.phi_x[5] = 0.9;
-    f.phi_z[2] = -1e-3;
-    assert!(m
-        .step(&mut s, &f.input(), 1e-3)
-        .unwrap_err()
-        .contains("phi_z[2]"));
-    f.phi_z[2] = 0.9;
+    fn factor<'a>(f: &'a mut Film, name: &str) -> &'a mut Vec<f64> {
+        if name == "phi_x" {
+            &mut f.phi_x
+        } else {
+            &mut f.phi_z
+        }
+    }
+    for (name, c) in [("phi_x", 5), ("phi_z", 2)] {
+        let kept = factor(&mut f, name)[c];
+        factor(&mut f, name)[c] = -1e-3;
+        let e = m.step(&mut s, &f.input(), 1e-3).unwrap_err();
+        assert!(e.contains(&format!("{name}[{c}]")), "{e}");
+        factor(&mut f, name)[c] = kept;
+    }
     let short = vec![0.0; 3];
     let bad = FilmInput {
         p: &short,
