@@ -315,6 +315,12 @@ impl Geom {
     fn film(&self, i: usize, k: usize, m: usize) -> usize {
         self.n_shell + i + self.nt * (k + self.nz * m)
     }
+    /// Index in the journal's own field ([`ThermalState::journal`]) of ring j's cell under
+    /// bore row k (the overhang cells, when there are any, come first and last in each ring).
+    #[inline]
+    fn journal_under_row(&self, k: usize, j: usize) -> usize {
+        k + self.joff + self.nzj * j
+    }
     #[inline]
     fn journal(&self, kj: usize, j: usize) -> usize {
         self.n_shell + self.n_film + kj + self.nzj * j
@@ -1181,10 +1187,9 @@ impl ThermalModel {
             // The zero-capacity journal-surface nodes start from the outer journal cell of
             // their row: a function of the state alone, so that a restored state steps
             // bit-identically (their value only seeds the increment solve).
-            let (n, nz, nzj, jo) = (g.n, g.nz, g.nzj, g.joff);
-            let outer = nzj * (g.nrj - 1);
+            let (n, nz) = (g.n, g.nz);
             for k in 0..nz {
-                to[n - nz + k] = state.journal[outer + k + jo];
+                to[n - nz + k] = state.journal[g.journal_under_row(k, g.nrj - 1)];
             }
         }
         self.prepare(film);
@@ -1363,9 +1368,8 @@ impl ThermalModel {
         assert_eq!(out.len(), g.nz);
         let total: f64 = g.j_area.iter().sum();
         for (k, o) in out.iter_mut().enumerate() {
-            let kj = k + g.joff;
             let s: f64 = (0..g.nrj)
-                .map(|j| g.j_area[j] * state.journal[kj + g.nzj * j])
+                .map(|j| g.j_area[j] * state.journal[g.journal_under_row(k, j)])
                 .sum();
             *o = s / total - g.t_inf;
         }

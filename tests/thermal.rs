@@ -909,18 +909,53 @@ fn oil_drawn_in_through_the_ends_is_at_the_supply_temperature() {
 }
 
 /// The journal's axial cells: one per bore row, and one overhang cell at each end when the
-/// journal is longer than the bearing (layout `kj + n_zj j`, docs/model.md §7).
+/// journal is longer than the bearing (layout `kj + n_zj j`, docs/model.md §7). The journal's
+/// mean rise under bore row k (the δ_T,J of the thermal deformation) is the area-weighted mean
+/// over the rings of the cells under that row, kj = k + 1 with the overhang: ring j is the
+/// annulus jΔr..(j + 1)Δr, area ∝ 2j + 1. Checked on a field that differs by ring and by axial
+/// cell (so a row shifted by one, or all rows read from one, gives another number), to
+/// round-off (1e-12 K on rises of ~10 K). Then one 1 ms step of the heat model (a quiescent
+/// film) from that field, on each layout, one ring included: the journal stays warmer than the
+/// ambient everywhere.
 #[test]
 fn journal_cells_follow_the_documented_layout() {
     for (factor, extra) in [(1.0, 0), (1.5, 2)] {
-        let mut p = Params::default();
-        p.n_theta = 16;
-        p.n_z = 4;
-        p.n_r_journal = 3;
-        p.journal_length = factor * p.bearing_width;
-        let (_, m) = setup(&p);
-        assert_eq!(m.n_zj(), p.n_z + extra);
-        assert_eq!(m.initial_state().journal.len(), m.n_zj() * p.n_r_journal);
+        for n_r_journal in [3, 1] {
+            let mut p = Params::default();
+            p.n_theta = 16;
+            p.n_z = 4;
+            p.n_r_journal = n_r_journal;
+            p.journal_length = factor * p.bearing_width;
+            let (g, mut m) = setup(&p);
+            let nzj = m.n_zj();
+            assert_eq!(nzj, p.n_z + extra);
+            let mut s = m.initial_state();
+            assert_eq!(s.journal.len(), nzj * n_r_journal);
+            let t_inf = p.ambient_temperature;
+            for j in 0..n_r_journal {
+                for kj in 0..nzj {
+                    s.journal[kj + nzj * j] = t_inf + 10.0 + 3.0 * j as f64 + (kj * kj) as f64;
+                }
+            }
+            let mut rise = vec![0.0; p.n_z];
+            m.journal_mean_rise(&s, &mut rise);
+            let weight: f64 = (0..n_r_journal).map(|j| (2 * j + 1) as f64).sum();
+            for (k, &r) in rise.iter().enumerate() {
+                let kj = k + extra / 2;
+                let expected = (0..n_r_journal)
+                    .map(|j| (2 * j + 1) as f64 * (s.journal[kj + nzj * j] - t_inf))
+                    .sum::<f64>()
+                    / weight;
+                assert!(
+                    (r - expected).abs() < 1e-12,
+                    "L_J/L = {factor}, {n_r_journal} rings, row {k}: {r} K, expected {expected} K"
+                );
+            }
+            // a step of the heat model from this field (a quiescent film) runs on every layout
+            m.step(&mut s, &Film::quiet(&p, &g).input(), 1e-3).unwrap();
+            m.journal_mean_rise(&s, &mut rise);
+            assert!(rise.iter().all(|r| r.is_finite() && *r > 0.0), "{rise:?}");
+        }
     }
 }
 
