@@ -673,6 +673,35 @@ mod tests {
         }
     }
 
+    /// A breakdown ends the iteration with the iterate it has. On this 4 × 4 system (small
+    /// integers, so every step is exact in binary arithmetic but for one round-off; its
+    /// solution is (0, 1, 1, −½)) ILU(0) drops the fill at (2, 1), and the first iteration's
+    /// t = A M⁻¹ s comes out orthogonal to s: ω = 0 exactly, while r̂₀·r is 2e-16 (round-off
+    /// of 0), not 0. BiCGSTAB stops at the second iteration with the first one's iterate
+    /// (−⅔, −⅓, ⅓, −⅙), whose residual (0, 0, −⅔, ⅔) is the one reported (√8/3 of
+    /// ‖b‖ = √3); going on would divide by ω = 0 and fill the iterate with NaN. (Found by a
+    /// search over small integer systems; the two-level phase is not set up, so the
+    /// breakdown ends the solve.)
+    #[test]
+    fn a_breakdown_stops_with_the_iterate_it_has() {
+        let rp = [0, 3, 5, 8, 10];
+        let ci = [0, 1, 2, 0, 1, 0, 1, 2, 0, 3];
+        let a = [2.0, -2.0, 2.0, -2.0, 1.0, 2.0, -2.0, 1.0, 2.0, 2.0];
+        let b = [0.0, 1.0, -1.0, -1.0];
+        let mut k = Krylov::new(&rp, &ci).unwrap();
+        k.factorize(&a).unwrap();
+        let mut x = [0.0; 4];
+        let e = k.solve(&a, &b, &mut x, 1e-12, 50, false).unwrap_err();
+        assert_eq!(k.iterations, 2, "{e}");
+        assert!(e.contains("after 2 iterations"), "{e}");
+        let expected = [-2.0 / 3.0, -1.0 / 3.0, 1.0 / 3.0, -1.0 / 6.0];
+        for (xi, ei) in x.iter().zip(&expected) {
+            assert!((xi - ei).abs() < 1e-15, "{x:?}");
+        }
+        let reported = (8.0f64 / 9.0).sqrt() / 3.0f64.sqrt();
+        assert!((k.residual - reported).abs() < 1e-15, "{}", k.residual);
+    }
+
     /// A coarse matrix without a positive pivot (here all zero: values that are not an
     /// M-matrix with a capacity) is refused, not factorised.
     #[test]
