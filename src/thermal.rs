@@ -386,6 +386,9 @@ pub struct ThermalModel {
     /// Relative residual at which the iterative solve stops ([`SOLVER_TOLERANCE`] unless
     /// set by [`ThermalModel::set_solver_tolerance`]).
     tolerance: f64,
+    /// BiCGSTAB iterations allowed per step before the LU fallback
+    /// ([`SOLVER_MAX_ITERATIONS`]; the unit tests lower it to reach the fallback).
+    max_iterations: usize,
 }
 
 /// Linear-solver statistics (cumulative since construction, plus the last step).
@@ -932,6 +935,7 @@ impl ThermalModel {
             balance: EnergyBalance::default(),
             stats: SolverStats::default(),
             tolerance: SOLVER_TOLERANCE,
+            max_iterations: SOLVER_MAX_ITERATIONS,
         };
         model.balance.inlet_temperature = model.g.t_s;
         Ok(model)
@@ -1287,7 +1291,7 @@ impl ThermalModel {
                     &self.w.rhs,
                     &mut self.delta,
                     self.tolerance,
-                    SOLVER_MAX_ITERATIONS,
+                    self.max_iterations,
                     dt >= TWO_LEVEL_STEP,
                 )
             })
@@ -1984,6 +1988,72 @@ mod tests {
         // The cross term matters in this film: in some cells the journal-side layer takes
         // more than a tenth of the cell's heat more (or less) than the bore-side one.
         assert!(asymmetry > 0.1, "{asymmetry}");
+    }
+
+    /// A step that BiCGSTAB does not solve within its iteration cap is solved by the direct
+    /// LU (built on the first such step): the same temperatures as the iterative solve to its
+    /// tolerance, each such step counted, its residual reported as NaN. Here the cap is 1
+    /// iteration, on two 1 ms steps of a varied, sheared film with contact heat; the iterative
+    /// solve stops at 1e-12 of the step's power imbalance, so the two agree to that order of
+    /// the step's temperature change, times the step matrix's conditioning: measured 1.3e-13
+    /// and 1.5e-13, bound 1e-10.
+    #[test]
+    fn a_step_bicgstab_does_not_solve_falls_back_to_the_lu() {
+        let (p, g, mut iterative) = model();
+        let (_, _, mut direct) = model();
+        direct.max_iterations = 1;
+        let nc = g.len();
+        let (h, pr, eta) = varied_fields(&p, &g);
+        let ones = vec![1.0; nc];
+        let q_contact: Vec<f64> = (0..nc).map(|c| 1e5 * (1.0 + phase(&g, c).cos())).collect();
+        let film = FilmInput {
+            h: &h,
+            p: &pr,
+            eta: &eta,
+            phi_x: &ones,
+            phi_z: &ones,
+            u: 3.0,
+            q_contact: &q_contact,
+        };
+        let (mut si, mut sd) = (iterative.initial_state(), direct.initial_state());
+        for step in 1..=2 {
+            let before = si.clone();
+            iterative.step(&mut si, &film, 1e-3).unwrap();
+            direct.step(&mut sd, &film, 1e-3).unwrap();
+            let (it, di) = (iterative.solver_stats(), direct.solver_stats());
+            assert_eq!((it.steps, it.lu_fallbacks), (step, 0));
+            assert!(it.last_residual <= SOLVER_TOLERANCE, "{it:?}");
+            assert_eq!((di.steps, di.lu_fallbacks), (step, step));
+            assert!(di.last_residual.is_nan(), "{di:?}");
+            let pairs = || {
+                si.shell
+                    .iter()
+                    .chain(&si.film)
+                    .chain(&si.journal)
+                    .zip(sd.shell.iter().chain(&sd.film).chain(&sd.journal))
+                    .zip(
+                        before
+                            .shell
+                            .iter()
+                            .chain(&before.film)
+                            .chain(&before.journal),
+                    )
+            };
+            let change = pairs().fold(0.0f64, |m, ((a, _), t0)| m.max((a - t0).abs()));
+            let diff = pairs().fold(0.0f64, |m, ((a, b), _)| m.max((a - b).abs()));
+            assert!(
+                change > 1e-3,
+                "step {step}: the film heats by {change} K only"
+            );
+            assert!(
+                diff <= 1e-10 * change,
+                "step {step}: LU and BiCGSTAB differ by {diff:e} K (change {change} K)"
+            );
+            eprintln!(
+                "step {step}: change {change:.4} K, LU − BiCGSTAB {:.1e} of it",
+                diff / change
+            );
+        }
     }
 
     /// Viscous heat per cell sums over the layers to the film total of docs/model.md §7 hΦ_L·A.
