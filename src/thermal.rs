@@ -1792,21 +1792,46 @@ mod tests {
         (c % g.n_theta) as f64 + 0.37 * (c / g.n_theta) as f64
     }
 
-    /// Gap, pressure and viscosity that vary smoothly from cell to cell with no symmetry a
-    /// swapped or left-out coefficient could hide behind: h within ±60 % of the clearance,
-    /// p from 1 to 5 MPa, η from 0.01 to 0.03 Pa s.
-    fn varied_fields(p: &Params, g: &Grid) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
-        let n = g.len();
-        let h = (0..n)
-            .map(|c| p.clearance * (1.0 + 0.6 * phase(g, c).sin()))
-            .collect();
-        let pr = (0..n)
-            .map(|c| 2e6 * (1.5 + (0.8 * phase(g, c)).cos()))
-            .collect();
-        let eta = (0..n)
-            .map(|c| 0.02 + 0.01 * (1.3 * phase(g, c)).sin())
-            .collect();
-        (h, pr, eta)
+    /// The fields of a [`FilmInput`], owned: gap, pressure and viscosity that vary smoothly
+    /// from cell to cell with no symmetry a swapped or left-out coefficient could hide behind
+    /// (h within ±60 % of the clearance, p from 1 to 5 MPa, η from 0.01 to 0.03 Pa s), flow
+    /// factors 1 and no contact heat unless a test sets them, sliding speed `u`.
+    struct VariedFilm {
+        h: Vec<f64>,
+        p: Vec<f64>,
+        eta: Vec<f64>,
+        phi_x: Vec<f64>,
+        phi_z: Vec<f64>,
+        q_contact: Vec<f64>,
+        u: f64,
+    }
+
+    impl VariedFilm {
+        fn new(p: &Params, g: &Grid, u: f64) -> VariedFilm {
+            let n = g.len();
+            let field = |f: &dyn Fn(f64) -> f64| (0..n).map(|c| f(phase(g, c))).collect();
+            VariedFilm {
+                h: field(&|x| p.clearance * (1.0 + 0.6 * x.sin())),
+                p: field(&|x| 2e6 * (1.5 + (0.8 * x).cos())),
+                eta: field(&|x| 0.02 + 0.01 * (1.3 * x).sin()),
+                phi_x: vec![1.0; n],
+                phi_z: vec![1.0; n],
+                q_contact: vec![0.0; n],
+                u,
+            }
+        }
+
+        fn input(&self) -> FilmInput<'_> {
+            FilmInput {
+                h: &self.h,
+                p: &self.p,
+                eta: &self.eta,
+                phi_x: &self.phi_x,
+                phi_z: &self.phi_z,
+                u: self.u,
+                q_contact: &self.q_contact,
+            }
+        }
     }
 
     /// The face mass flows that carry the oil's heat are the film's own flows: through a θ face
@@ -1821,25 +1846,17 @@ mod tests {
         let (p, g, mut m) = model();
         let (nt, nz, nf) = (g.n_theta, g.n_z, p.n_film);
         let n = g.len();
-        let (h, pr, eta) = varied_fields(&p, &g);
-        let phi_x: Vec<f64> = (0..n)
+        let u = 4.0;
+        let mut film = VariedFilm::new(&p, &g, u);
+        film.phi_x = (0..n)
             .map(|c| 0.9 + 0.2 * (0.5 * phase(&g, c)).cos())
             .collect();
-        let phi_z: Vec<f64> = (0..n)
+        film.phi_z = (0..n)
             .map(|c| 1.2 + 0.3 * (0.7 * phase(&g, c)).sin())
             .collect();
-        let zeros = vec![0.0; n];
-        let u = 4.0;
-        let film = FilmInput {
-            h: &h,
-            p: &pr,
-            eta: &eta,
-            phi_x: &phi_x,
-            phi_z: &phi_z,
-            u,
-            q_contact: &zeros,
-        };
-        m.prepare(&film);
+        m.prepare(&film.input());
+        let (h, pr, eta) = (&film.h, &film.p, &film.eta);
+        let (phi_x, phi_z) = (&film.phi_x, &film.phi_z);
         let rho = p.oil_density;
         let dx = p.bearing_radius * 2.0 * PI / nt as f64;
         let dz = p.bearing_width / nz as f64;
@@ -1937,19 +1954,10 @@ mod tests {
         let (p, g, mut m) = model();
         let (nt, nz, nf) = (g.n_theta, g.n_z, p.n_film);
         let nc = g.len();
-        let (h, pr, eta) = varied_fields(&p, &g);
-        let (ones, zeros) = (vec![1.0; nc], vec![0.0; nc]);
         let u = 3.0;
-        let film = FilmInput {
-            h: &h,
-            p: &pr,
-            eta: &eta,
-            phi_x: &ones,
-            phi_z: &ones,
-            u,
-            q_contact: &zeros,
-        };
-        m.prepare(&film);
+        let film = VariedFilm::new(&p, &g, u);
+        m.prepare(&film.input());
+        let (h, pr, eta) = (&film.h, &film.p, &film.eta);
         let (dx, dz) = (g.dx(), g.dz);
         let mut asymmetry = 0.0f64;
         for k in 0..nz {
@@ -2002,19 +2010,11 @@ mod tests {
         let (p, g, mut iterative) = model();
         let (_, _, mut direct) = model();
         direct.max_iterations = 1;
-        let nc = g.len();
-        let (h, pr, eta) = varied_fields(&p, &g);
-        let ones = vec![1.0; nc];
-        let q_contact: Vec<f64> = (0..nc).map(|c| 1e5 * (1.0 + phase(&g, c).cos())).collect();
-        let film = FilmInput {
-            h: &h,
-            p: &pr,
-            eta: &eta,
-            phi_x: &ones,
-            phi_z: &ones,
-            u: 3.0,
-            q_contact: &q_contact,
-        };
+        let mut varied = VariedFilm::new(&p, &g, 3.0);
+        varied.q_contact = (0..g.len())
+            .map(|c| 1e5 * (1.0 + phase(&g, c).cos()))
+            .collect();
+        let film = varied.input();
         let (mut si, mut sd) = (iterative.initial_state(), direct.initial_state());
         for step in 1..=2 {
             let before = si.clone();
