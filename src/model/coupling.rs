@@ -208,12 +208,7 @@ impl FilmSolver {
                 cw.anderson.update(delta, &cw.g_delta);
                 continue;
             }
-            let mut r_norm = 0.0;
-            for c in 0..delta.len() {
-                cw.resid[c] = cw.g_delta[c] - delta[c];
-                r_norm += cw.resid[c] * cw.resid[c];
-            }
-            let r_norm = r_norm.sqrt();
+            let r_norm = newton_residual(&cw.g_delta, delta, &mut cw.resid);
             if safeguard && r_norm >= r_prev && it > 0 {
                 // The last step made things worse: halve it (δ = δ_prev + ½Δ) and re-solve.
                 backtracks += 1;
@@ -308,6 +303,17 @@ impl FilmSolver {
     }
 }
 
+/// The load–deformation residual R = G(p + p_c) − δ into `resid`, and its Euclidean norm
+/// (the backtracking safeguard's measure).
+fn newton_residual(g_delta: &[f64], delta: &[f64], resid: &mut [f64]) -> f64 {
+    let mut sum = 0.0;
+    for ((r, g), d) in resid.iter_mut().zip(g_delta).zip(delta) {
+        *r = g - d;
+        sum += *r * *r;
+    }
+    sum.sqrt()
+}
+
 /// Σ|J Δ|: the total pressure change, summed over the cells, that the deflection step `step`
 /// makes to first order (one back-substitution; `tmp` receives J Δ). Compared with
 /// eq. 27's tolerance times Σ|p + p_c| by the early look and by the safeguard.
@@ -356,6 +362,37 @@ mod tests {
             f.coupling_iterations,
             [f.f_h[0] + f.f_c[0], f.f_h[1] + f.f_c[1]],
         )
+    }
+
+    /// The residual and its norm: R = G(p + p_c) − δ, ‖R‖₂ (a 3-4-5 triangle and a zero).
+    #[test]
+    fn the_newton_residual_is_the_deflection_mismatch_and_its_norm() {
+        let mut r = [f64::NAN; 3];
+        let n = newton_residual(&[3.0, 1.0, 2.0], &[0.0, 5.0, 2.0], &mut r);
+        assert_eq!(r, [3.0, -4.0, 0.0]);
+        assert_eq!(n, 5.0);
+    }
+
+    /// A film without pressure (the journal centred, at rest, no supply pressure, no
+    /// asperity contact at h = C) needs no deflection. Newton is done after one pass (its
+    /// predicted change, 0, is within the tolerance times Σ|p| = 0); the Anderson fixed point,
+    /// which only compares passes, after two, the second finding no change (0 of 0 taken as
+    /// no change, not as 0/0).
+    #[test]
+    fn a_film_without_pressure_converges_without_deflection() {
+        for (method, passes) in [(CouplingMethod::Newton, 1), (CouplingMethod::Anderson, 2)] {
+            let (mut m, _, _, _) = mixed_36x8();
+            m.ws.solver.coupling.method = method;
+            let mut st = m.state.clone();
+            let f =
+                m.ws.solver
+                    .evaluate(&m.core, &mut st, [0.0; 2], [0.0; 2], 0.0)
+                    .unwrap_or_else(|e| panic!("{method:?}: {e}"));
+            assert_eq!(f.coupling_iterations, passes, "{method:?}");
+            assert_eq!((f.f_h, f.f_c), ([0.0; 2], [0.0; 2]), "{method:?}");
+            assert!(st.p.iter().all(|&p| p == 0.0), "{method:?}");
+            assert!(st.delta_e.iter().all(|&d| d == 0.0), "{method:?}");
+        }
     }
 
     #[test]
