@@ -480,15 +480,14 @@ mod tests {
     /// fallback engaged in 22 cases: it is needed in this one, slower than halving alone in
     /// most (e.g. 146 against 26 passes on 8 × 2 at 2 rad/s, −0.1 mm/s), and in two cases on
     /// 24 × 4 at 80 rad/s it fails where halving alone converges (README "Robustness").
+    /// The pass count is pinned exactly, as the stepping statistics are (the solve is
+    /// deterministic): it depends on when the fallback engages, after the fourth halving in a
+    /// row (after the third it takes 105 passes).
     #[test]
     fn the_anderson_fallback_rescues_a_solve_that_halving_does_not() {
         let f = solve_from_rest((16, 4), CouplingMethod::Newton, -1e-4, 20.0)
             .expect("converges with the fallback");
-        assert!(
-            f.coupling_iterations > 2 * MAX_BACKTRACKS,
-            "{}",
-            f.coupling_iterations
-        );
+        assert_eq!(f.coupling_iterations, 164);
     }
 
     #[test]

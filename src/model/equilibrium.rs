@@ -317,6 +317,32 @@ mod tests {
     use crate::model::Model;
     use crate::params::Params;
 
+    /// The start of a steady point is the short-bearing (Ocvirk) solution: load
+    /// W = η U L³/(4C²) · ε √(π²(1 − ε²) + 16ε²)/(1 − ε²)² and attitude
+    /// tan φ = π √(1 − ε²)/(4ε) (e.g. Hamrock, Fundamentals of Fluid Film Lubrication, ch. 10).
+    /// Given the load of ε = 0.5 and of ε = 0.9 (computed here from that formula), the start is
+    /// that ε to the bisection's resolution (1e-12) and its attitude 53.68° and 20.83° (to 0.01°).
+    #[test]
+    fn the_steady_start_is_the_short_bearing_solution() {
+        let m = Model::new(Params::default()).unwrap();
+        let p = &m.core.params;
+        let (eta, omega) = (0.02, 100.0);
+        let u = omega * p.journal_radius();
+        let scale = eta * u * p.bearing_width.powi(3) / (4.0 * p.clearance.powi(2));
+        for (e, phi_deg) in [(0.5f64, 53.68), (0.9, 20.83)] {
+            let q = 1.0 - e * e;
+            let load =
+                scale * e * (std::f64::consts::PI.powi(2) * q + 16.0 * e * e).sqrt() / q.powi(2);
+            let (e_start, phi) = super::short_bearing_start(&m.core, eta, load, omega);
+            assert!((e_start - e).abs() < 1e-12, "ε = {e}: start at {e_start}");
+            assert!(
+                (phi.to_degrees() - phi_deg).abs() < 0.01,
+                "ε = {e}: φ = {}°",
+                phi.to_degrees()
+            );
+        }
+    }
+
     /// Reynolds factorisations of the rigid isothermal smooth 1 kN / 1000 rpm equilibrium
     /// (the `steady --load 1000` point, ε ≈ 0.95) at 72 × 16, the short-bearing start on the
     /// model's own grid (its coarse level removed; `coarse` tests the start from it): measured 6
