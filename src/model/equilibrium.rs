@@ -317,6 +317,48 @@ mod tests {
     use crate::model::Model;
     use crate::params::Params;
 
+    /// The start of a rough steady point at low speed is where the rigid asperity contact alone
+    /// carries the load along the load line: at 1 kN (Table 5) the Greenwood–Tripp pressures of
+    /// the film at the returned eccentricity, summed here over the cells and projected on the
+    /// load line, give the load to 1e-10 (the bisection's 50 halvings of 1.5 C resolve the
+    /// eccentricity to 1e-20 m, and the force rises by the load over about σ ≈ 0.5 µm, so to
+    /// ~1e-13 of it; measured 3e-14), with the journal within 0.1 C of the bore (the load
+    /// needs only a small asperity interference: measured e = 1.014 C).
+    #[test]
+    fn the_contact_start_is_where_the_asperities_carry_the_load() {
+        let mut m = Model::new(Params::default()).unwrap();
+        let load = 1000.0;
+        let st = m.state.clone();
+        let e = super::contact_start(&m.core, &mut m.ws.solver, &st, load);
+        let (core, g) = (&m.core, &m.core.grid);
+        let c = core.params.clearance;
+        let dir = core.load_dir;
+        let mut h = vec![0.0; g.len()];
+        crate::film::film_thickness(
+            g,
+            c,
+            e * dir[0],
+            e * dir[1],
+            &st.delta_e,
+            &st.delta_tb,
+            &st.delta_tj,
+            &mut h,
+        );
+        let force: f64 = (0..g.len())
+            .map(|cell| {
+                let i = cell % g.n_theta;
+                core.contact.pressure(h[cell]) * g.area() * (g.cos[i] * dir[0] + g.sin[i] * dir[1])
+            })
+            .sum();
+        eprintln!("contact start e = {:.6} C, force {force} N", e / c);
+        assert!(
+            (force - load).abs() < 1e-10 * load,
+            "{force} N at e = {} C",
+            e / c
+        );
+        assert!((e / c - 1.0).abs() < 0.1, "e = {} C", e / c);
+    }
+
     /// The start of a steady point is the short-bearing (Ocvirk) solution: load
     /// W = η U L³/(4C²) · ε √(π²(1 − ε²) + 16ε²)/(1 − ε²)² and attitude
     /// tan φ = π √(1 − ε²)/(4ε) (e.g. Hamrock, Fundamentals of Fluid Film Lubrication, ch. 10).
