@@ -320,13 +320,23 @@ mod tests {
     /// The start of a rough steady point at low speed is where the rigid asperity contact alone
     /// carries the load along the load line: at 1 kN (Table 5) the Greenwood–Tripp pressures of
     /// the film at the returned eccentricity, summed here over the cells and projected on the
-    /// load line, give the load to 1e-10 (the bisection's 50 halvings of 1.5 C resolve the
+    /// load line, down and 30° past it, give the load to 1e-10 (the bisection's 50 halvings of 1.5 C resolve the
     /// eccentricity to 1e-20 m, and the force rises by the load over about σ ≈ 0.5 µm, so to
     /// ~1e-13 of it; measured 3e-14), with the journal within 0.1 C of the bore (the load
     /// needs only a small asperity interference: measured e = 1.014 C).
     #[test]
     fn the_contact_start_is_where_the_asperities_carry_the_load() {
-        let mut m = Model::new(Params::default()).unwrap();
+        // Down (the default) and 30° past it: along an axis one of the projection's two terms
+        // sums to zero by symmetry.
+        for load_angle in [-std::f64::consts::FRAC_PI_2, -std::f64::consts::FRAC_PI_3] {
+            contact_start_carries(load_angle);
+        }
+    }
+
+    fn contact_start_carries(load_angle: f64) {
+        let mut p = Params::default();
+        p.load_angle = load_angle;
+        let mut m = Model::new(p).unwrap();
         let load = 1000.0;
         let st = m.state.clone();
         let e = super::contact_start(&m.core, &mut m.ws.solver, &st, load);
