@@ -369,6 +369,34 @@ mod tests {
         assert!((e / c - 1.0).abs() < 0.1, "e = {} C", e / c);
     }
 
+    /// The equilibrium's Newton step in the log-gap variables: from e = 0.5 C at 30°, a step
+    /// of 0.1 C along the radius and 0.05 C across it leaves the gap C − e times
+    /// exp(−Δe/g) = exp(−0.2) and turns the journal by Δt/e = 0.1 rad (to round-off, 1e-12 C);
+    /// within 1e-3 C of the centre, where the angle is ill-defined, the step is taken as it is.
+    #[test]
+    fn the_newton_step_moves_the_gap_by_its_logarithm() {
+        let c = 1e-5;
+        let a0 = 30f64.to_radians();
+        let pos = [0.5 * c * a0.cos(), 0.5 * c * a0.sin()];
+        let (ur, ut) = ([a0.cos(), a0.sin()], [-a0.sin(), a0.cos()]);
+        let step = [
+            0.1 * c * ur[0] + 0.05 * c * ut[0],
+            0.1 * c * ur[1] + 0.05 * c * ut[1],
+        ];
+        let moved = super::log_gap_step(pos, step, c);
+        let (e_new, a_new) = (c - 0.5 * c * (-0.2f64).exp(), a0 + 0.1);
+        let expected = [e_new * a_new.cos(), e_new * a_new.sin()];
+        for (m, x) in moved.iter().zip(&expected) {
+            assert!((m - x).abs() < 1e-12 * c, "{moved:?} against {expected:?}");
+        }
+        let near = [5e-4 * c, -3e-4 * c];
+        let step = [0.2 * c, 0.1 * c];
+        assert_eq!(
+            super::log_gap_step(near, step, c),
+            [near[0] + step[0], near[1] + step[1]]
+        );
+    }
+
     /// The start of a steady point is the short-bearing (Ocvirk) solution: load
     /// W = η U L³/(4C²) · ε √(π²(1 − ε²) + 16ε²)/(1 − ε²)² and attitude
     /// tan φ = π √(1 − ε²)/(4ε) (e.g. Hamrock, Fundamentals of Fluid Film Lubrication, ch. 10).
