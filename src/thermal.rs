@@ -2025,22 +2025,21 @@ mod tests {
             assert!(it.last_residual <= SOLVER_TOLERANCE, "{it:?}");
             assert_eq!((di.steps, di.lu_fallbacks), (step, step));
             assert!(di.last_residual.is_nan(), "{di:?}");
-            let pairs = || {
-                si.shell
+            let all = |s: &ThermalState| -> Vec<f64> {
+                s.shell
                     .iter()
-                    .chain(&si.film)
-                    .chain(&si.journal)
-                    .zip(sd.shell.iter().chain(&sd.film).chain(&sd.journal))
-                    .zip(
-                        before
-                            .shell
-                            .iter()
-                            .chain(&before.film)
-                            .chain(&before.journal),
-                    )
+                    .chain(&s.film)
+                    .chain(&s.journal)
+                    .copied()
+                    .collect()
             };
-            let change = pairs().fold(0.0f64, |m, ((a, _), t0)| m.max((a - t0).abs()));
-            let diff = pairs().fold(0.0f64, |m, ((a, b), _)| m.max((a - b).abs()));
+            let (ti, td, t0) = (all(&si), all(&sd), all(&before));
+            let largest = |x: &[f64], y: &[f64]| {
+                x.iter()
+                    .zip(y)
+                    .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()))
+            };
+            let (change, diff) = (largest(&ti, &t0), largest(&ti, &td));
             assert!(
                 change > 1e-3,
                 "step {step}: the film heats by {change} K only"

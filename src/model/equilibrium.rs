@@ -318,9 +318,9 @@ mod tests {
     use crate::params::Params;
 
     /// The start of a rough steady point at low speed is where the rigid asperity contact alone
-    /// carries the load along the load line: at 1 kN (Table 5) the Greenwood–Tripp pressures of
-    /// the film at the returned eccentricity, summed here over the cells and projected on the
-    /// load line, down and 30° past it, give the load to 1e-10 (the bisection's 50 halvings of 1.5 C resolve the
+    /// carries the load along the load line: at 1 kN (Table 5) the asperity contact force of
+    /// the film at the returned eccentricity (the model's film fill and force integration),
+    /// projected on the load line, down and 30° past it, gives the load to 1e-10 (the bisection's 50 halvings of 1.5 C resolve the
     /// eccentricity to 1e-20 m, and the force rises by the load over about σ ≈ 0.5 µm, so to
     /// ~1e-13 of it; measured 3e-14), with the journal within 0.1 C of the bore (the load
     /// needs only a small asperity interference: measured e = 1.014 C).
@@ -334,32 +334,30 @@ mod tests {
     }
 
     fn contact_start_carries(load_angle: f64) {
-        let mut p = Params::default();
-        p.load_angle = load_angle;
+        let p = Params {
+            load_angle,
+            ..Params::default()
+        };
         let mut m = Model::new(p).unwrap();
         let load = 1000.0;
         let st = m.state.clone();
         let e = super::contact_start(&m.core, &mut m.ws.solver, &st, load);
-        let (core, g) = (&m.core, &m.core.grid);
-        let c = core.params.clearance;
-        let dir = core.load_dir;
-        let mut h = vec![0.0; g.len()];
-        crate::film::film_thickness(
-            g,
-            c,
-            e * dir[0],
-            e * dir[1],
+        let c = m.core.params.clearance;
+        let dir = m.core.load_dir;
+        // The film at that point and its forces, by the model's own force integration.
+        let film = &mut m.ws.solver.film;
+        film.fill(
+            &m.core,
+            &st,
             &st.delta_e,
-            &st.delta_tb,
-            &st.delta_tj,
-            &mut h,
-        );
-        let force: f64 = (0..g.len())
-            .map(|cell| {
-                let i = cell % g.n_theta;
-                core.contact.pressure(h[cell]) * g.area() * (g.cos[i] * dir[0] + g.sin[i] * dir[1])
-            })
-            .sum();
+            [e * dir[0], e * dir[1]],
+            [0.0; 2],
+        )
+        .unwrap();
+        let no_fluid = vec![0.0; st.p.len()];
+        let f = super::integrate_forces(&m.core, film, &st, &no_fluid, 0.0);
+        // the contact force against the load, along the load line
+        let force = -(f.f_c[0] * dir[0] + f.f_c[1] * dir[1]);
         eprintln!("contact start e = {:.6} C, force {force} N", e / c);
         assert!(
             (force - load).abs() < 1e-10 * load,
