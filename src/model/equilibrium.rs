@@ -117,6 +117,49 @@ fn log_gap_step(pos: [f64; 2], step: [f64; 2], c: f64) -> [f64; 2] {
     [e_new * a.cos(), e_new * a.sin()]
 }
 
+/// Halvings of a Newton step before the safeguarded equilibrium iteration gives up.
+const BACKTRACKS: usize = 30;
+
+/// Longest step of the equilibrium iteration through the film `h`: half its present minimum,
+/// with rough surfaces at least one σ (in contact, where p_c is steep and h_min may be ≤ 0).
+fn step_limit(core: &Core, h: &[f64]) -> f64 {
+    let h_min = h.iter().cloned().fold(f64::INFINITY, f64::min);
+    if core.surfaces.rough {
+        (0.5 * h_min).max(core.surfaces.sigma)
+    } else {
+        0.5 * h_min
+    }
+}
+
+/// Backtracking along the Newton step `step` from `pos`: the trial pos + s·step, s first
+/// min(1, limit/|step|), halved up to [`BACKTRACKS`] times until the trial lies within
+/// `e_max` of the centre and `eval` there gives a residual below `rn` (`None` from `eval`, a
+/// failed solve, counts as a rising residual; a trial outside is not evaluated). The accepted
+/// trial and what `eval` gave there, `None` if no trial was accepted.
+fn backtrack<T>(
+    pos: [f64; 2],
+    step: [f64; 2],
+    limit: f64,
+    e_max: f64,
+    rn: f64,
+    mut eval: impl FnMut([f64; 2]) -> Option<(f64, T)>,
+) -> Option<([f64; 2], T)> {
+    let len = (step[0] * step[0] + step[1] * step[1]).sqrt();
+    let mut s = 1.0f64.min(limit / len.max(1e-300));
+    for _ in 0..BACKTRACKS {
+        let trial = [pos[0] + s * step[0], pos[1] + s * step[1]];
+        if (trial[0] * trial[0] + trial[1] * trial[1]).sqrt() < e_max {
+            if let Some((r, t)) = eval(trial) {
+                if r < rn {
+                    return Some((trial, t));
+                }
+            }
+        }
+        s *= 0.5;
+    }
+    None
+}
+
 /// Passes of the rigid Newton iteration before it hands over to the safeguarded one.
 const RIGID_PASSES: usize = 30;
 
@@ -161,15 +204,10 @@ fn rigid_newton(
             f.coupling_iterations = 1;
             return Ok(Some((pos, f)));
         }
-        let h_min = film.h.iter().cloned().fold(f64::INFINITY, f64::min);
+        let limit = step_limit(core, &film.h);
         let k = stiffness_of_last_solve(core, solver, jw, st, omega);
         let Some(step) = k.lu().solve(&nalgebra::Vector2::new(-r[0], -r[1])) else {
             return Ok(None);
-        };
-        let limit = if core.surfaces.rough {
-            (0.5 * h_min).max(core.surfaces.sigma)
-        } else {
-            0.5 * h_min
         };
         if core.surfaces.rough {
             let s = 1.0f64.min(limit / step.norm().max(1e-300));
@@ -264,36 +302,21 @@ pub(crate) fn equilibrium(
             .solve(&nalgebra::Vector2::new(-r[0], -r[1]))
             .ok_or_else(|| failed(st.time, Failure::SingularStiffness))?;
         // The step may close the film by at most half its present minimum (one σ in contact,
-        // where p_c is steep), then backtracking until the residual falls.
-        let h_min = solver.film.h.iter().cloned().fold(f64::INFINITY, f64::min);
-        let limit = if core.surfaces.rough {
-            (0.5 * h_min).max(core.surfaces.sigma)
-        } else {
-            0.5 * h_min
-        };
-        let mut s = 1.0f64.min(limit / step.norm().max(1e-300));
-        let mut accepted = false;
-        for _ in 0..30 {
-            let trial = [pos[0] + s * step[0], pos[1] + s * step[1]];
-            let e = (trial[0] * trial[0] + trial[1] * trial[1]).sqrt();
-            if core.surfaces.rough && e < 1.5 * c || e < c {
-                // A failed solve (too far) backtracks like a rising residual.
-                if let Ok(ft) = solver.evaluate(core, st, trial, [0.0; 2], omega) {
-                    let rt = total_force(core, &ft, load);
-                    if norm(rt) < rn {
-                        pos = trial;
-                        f = ft;
-                        r = rt;
-                        accepted = true;
-                        break;
-                    }
-                }
-            }
-            s *= 0.5;
-        }
-        if !accepted {
+        // where p_c is steep), then backtracking until the residual falls; a failed solve
+        // (too far) backtracks like a rising residual.
+        let e_max = if core.surfaces.rough { 1.5 * c } else { c };
+        let limit = step_limit(core, &solver.film.h);
+        let found = backtrack(pos, [step[0], step[1]], limit, e_max, rn, |trial| {
+            let ft = solver.evaluate(core, st, trial, [0.0; 2], omega).ok()?;
+            let rt = total_force(core, &ft, load);
+            Some((norm(rt), (ft, rt)))
+        });
+        let Some((trial, (ft, rt))) = found else {
             break;
-        }
+        };
+        pos = trial;
+        f = ft;
+        r = rt;
     }
     let rn = norm(r);
     if rn <= EQ_TOL_STALLED * load.max(1.0) {
@@ -314,6 +337,7 @@ pub(crate) fn equilibrium(
 
 #[cfg(test)]
 mod tests {
+    use crate::model::error::{Failure, ModelError};
     use crate::model::Model;
     use crate::params::Params;
 
@@ -365,6 +389,125 @@ mod tests {
             e / c
         );
         assert!((e / c - 1.0).abs() < 0.1, "e = {} C", e / c);
+    }
+
+    /// The start at rest (no film: the short-bearing solution needs a speed) is the rough
+    /// contact start where it lies inside the clearance (100 N: e < C), else 0.99 C on the load
+    /// line (1 kN: the contact start, 1.014 C, is outside), in both cases on the load line.
+    #[test]
+    fn the_start_at_rest_is_on_the_load_line() {
+        let mut m = Model::new(Params {
+            n_theta: 36,
+            n_z: 8,
+            ..Params::default()
+        })
+        .unwrap();
+        let c = m.core.params.clearance;
+        let dir = m.core.load_dir;
+        let angle = dir[1].atan2(dir[0]);
+        for load in [100.0, 1000.0] {
+            let mut st = m.state.clone();
+            let e_c = super::contact_start(&m.core, &mut m.ws.solver, &st, load);
+            let pos = super::closed_form_start(&m.core, &mut m.ws.solver, &mut st, load, 0.0);
+            let e = if e_c < c { e_c } else { 0.99 * c };
+            eprintln!("{load} N: contact start {} C, start {} C", e_c / c, e / c);
+            assert_eq!(
+                (load < 500.0),
+                (e_c < c),
+                "{load} N: contact start {} C",
+                e_c / c
+            );
+            assert_eq!(pos, [e * angle.cos(), e * angle.sin()], "{load} N");
+        }
+    }
+
+    /// A smooth journal at a crawl (1e-6 rad/s) cannot carry 1 kN on its film: the
+    /// equilibrium is refused (not taken as a stalled point: the residual is about the whole
+    /// load, far above 1e-6 of it), the reason saying that smooth surfaces need a speed. The
+    /// safeguarded iteration's path there, Newton steps cut to half the minimum gap as the
+    /// journal closes on the bore, is pinned by its factorisations (541, a snapshot).
+    #[test]
+    fn a_smooth_journal_at_a_crawl_is_refused_with_the_reason() {
+        let mut m = Model::new(Params {
+            n_theta: 36,
+            n_z: 8,
+            roughness_on: false,
+            elastic_on: false,
+            thermal_on: false,
+            ..Params::default()
+        })
+        .unwrap();
+        m.coarse = None;
+        let mut st = m.state.clone();
+        let load = 1000.0;
+        let (f0, _) = m.reynolds_counts();
+        let r = super::equilibrium(
+            &m.core,
+            &mut m.ws.solver,
+            &mut m.ws.jac,
+            &mut st,
+            load,
+            1e-6,
+            None,
+        );
+        match r {
+            Err(ModelError::NoConvergence {
+                failure:
+                    Failure::Equilibrium {
+                        residual, smooth, ..
+                    },
+                ..
+            }) => {
+                assert!(smooth, "smooth surfaces");
+                assert!(
+                    residual > 0.9 * load && residual <= load,
+                    "residual {residual} N"
+                );
+            }
+            other => panic!("{:?}", other.map(|(p, _)| p)),
+        }
+        assert_eq!(m.reynolds_counts().0 - f0, 541, "factorisations");
+    }
+
+    /// Under a load the asperities cannot carry within 1.5 C (10 MN at rest), the rigid
+    /// iteration started at 1.4 C steps outwards (by σ a pass, the film closed) and gives up
+    /// at that bound, after 8 passes (a snapshot), instead of pressing on through its 30.
+    #[test]
+    fn the_rigid_iteration_stops_at_the_bound() {
+        let mut m = Model::new(Params {
+            n_theta: 36,
+            n_z: 8,
+            elastic_on: false,
+            thermal_on: false,
+            ..Params::default()
+        })
+        .unwrap();
+        m.coarse = None;
+        let c = m.core.params.clearance;
+        let dir = m.core.load_dir;
+        let mut st = m.state.clone();
+        st.p.iter_mut().for_each(|v| *v = 0.0);
+        let load = 1e7;
+        let start = [1.4 * c * dir[0], 1.4 * c * dir[1]];
+        let (f0, _) = m.reynolds_counts();
+        let r = super::rigid_newton(
+            &m.core,
+            &mut m.ws.solver,
+            &mut m.ws.jac,
+            &mut st,
+            start,
+            load,
+            0.0,
+            super::EQ_TOL * load,
+        );
+        let (f1, _) = m.reynolds_counts();
+        eprintln!(
+            "{:?}, {} factorisations",
+            r.as_ref().map(|o| o.is_some()),
+            f1 - f0
+        );
+        assert!(matches!(r, Ok(None)));
+        assert_eq!(f1 - f0, 8, "factorisations");
     }
 
     /// The equilibrium's Newton step in the log-gap variables: from e = 0.5 C at 30°, a step
@@ -419,6 +562,148 @@ mod tests {
                 phi.to_degrees()
             );
         }
+    }
+
+    /// The equilibrium iteration's line search, on a residual of its own: the step cut to the
+    /// limit, halved while the residual does not fall (a residual equal to the last is not a
+    /// fall), while the solve fails, and while the trial lies outside the film (on the bound
+    /// is outside; such a trial is not solved); given up after 30 trials.
+    #[test]
+    fn the_line_search_halves_until_the_residual_falls_inside_the_film() {
+        use super::backtrack;
+        // A step of length 2 along x from (0.1, 0.2).
+        let (pos, step) = ([0.1, 0.2], [2.0, 0.0]);
+        let mut seen = Vec::new();
+        let mut run = |limit: f64, e_max: f64, r: &dyn Fn(f64) -> Option<f64>| {
+            seen.clear();
+            let out = backtrack(pos, step, limit, e_max, 1.0, |t| {
+                seen.push(t[0]);
+                r(t[0]).map(|v| (v, t[0] * 10.0))
+            });
+            (out, seen.clone())
+        };
+        // The whole step when it is within the limit and the residual falls.
+        let (out, seen) = run(3.0, 10.0, &|_| Some(0.5));
+        assert_eq!(out, Some(([2.1, 0.2], 21.0)));
+        assert_eq!(seen, [2.1]);
+        // Cut to the limit (0.5 of 2: a quarter of the step).
+        let (out, _) = run(0.5, 10.0, &|_| Some(0.5));
+        assert_eq!(out.map(|o| o.0), Some([0.6, 0.2]));
+        // Halved while the residual rises or stays (1.0 is the last residual) or the solve
+        // fails.
+        let (out, seen) = run(3.0, 10.0, &|x| {
+            if x > 2.0 {
+                Some(1.5)
+            } else if x > 1.0 {
+                Some(1.0)
+            } else if x > 0.5 {
+                None
+            } else {
+                Some(0.9)
+            }
+        });
+        let at = |s: f64| 0.1 + s * 2.0;
+        assert_eq!(seen, [at(1.0), at(0.5), at(0.25), at(0.125)]);
+        assert_eq!(out.map(|o| o.0), Some([at(0.125), 0.2]));
+        // Outside the film (beyond e_max, or on it) the trial is not solved: the first trial
+        // inside is the one at a quarter, (0.6, 0.2), at √0.4 = 0.632 from the centre.
+        let (out, seen) = run(3.0, (0.6f64 * 0.6 + 0.2 * 0.2).sqrt() + 1e-12, &|_| {
+            Some(0.5)
+        });
+        assert_eq!(seen, [0.6]);
+        assert_eq!(out.map(|o| o.0), Some([0.6, 0.2]));
+        let on_bound = (1.1f64 * 1.1 + 0.2 * 0.2).sqrt();
+        let (_, seen) = run(3.0, on_bound, &|_| Some(0.5));
+        assert_eq!(seen, [0.6]);
+        // No fall in 30 trials: none.
+        let (out, seen) = run(3.0, 10.0, &|_| Some(2.0));
+        assert_eq!(out, None);
+        assert_eq!(seen.len(), 30);
+        assert_eq!(seen[29], at(0.5f64.powi(29)));
+    }
+
+    /// A rigid rough model (72 × 16, isothermal, no coarse level) under 1 kN at 1000 rpm: its
+    /// model, the Table 5 load, the speed in rad/s and the iteration's force tolerance.
+    fn rough_rigid_72x16() -> (Model, f64, f64, f64) {
+        let p = Params {
+            n_theta: 72,
+            n_z: 16,
+            elastic_on: false,
+            thermal_on: false,
+            ..Params::default()
+        };
+        let mut m = Model::new(p).unwrap();
+        m.coarse = None;
+        let load = 1000.0;
+        (
+            m,
+            load,
+            1000.0 * std::f64::consts::PI / 30.0,
+            super::EQ_TOL * load,
+        )
+    }
+
+    /// The rough rigid film's interleaved Newton / active-set iteration converges by itself
+    /// (not through the safeguarded fallback) from the closed-form start and from afar: from
+    /// 0.2 C on the load line with every cell seeded pressurised, its steps are cut to half
+    /// the minimum gap (0.2 → 0.45 → 0.72 C) and it still ends at the same point, the force
+    /// balance within the iteration's tolerance and the two points within 2e-7 C (each within
+    /// ~1e-7·W/|K| ≈ 1e-7 C of the exact point by that tolerance; measured 1e-10 C). The
+    /// factorisations, one per pass, are a snapshot (6 and 20 measured; the fallback from
+    /// afar takes 44): a change in the step, its limit or the seed changes them.
+    #[test]
+    fn a_rough_rigid_point_converges_in_the_interleaved_iteration() {
+        let (mut m, load, omega, tol) = rough_rigid_72x16();
+        let c = m.core.params.clearance;
+        let mut st = m.state.clone();
+        let (f0, _) = m.reynolds_counts();
+        let start = super::closed_form_start(&m.core, &mut m.ws.solver, &mut st, load, omega);
+        let (near, f_near) = super::rigid_newton(
+            &m.core,
+            &mut m.ws.solver,
+            &mut m.ws.jac,
+            &mut st,
+            start,
+            load,
+            omega,
+            tol,
+        )
+        .unwrap()
+        .expect("converged from the closed-form start");
+        let (f1, _) = m.reynolds_counts();
+
+        let (mut m, ..) = rough_rigid_72x16();
+        let dir = m.core.load_dir;
+        let mut st = m.state.clone();
+        st.p.iter_mut().for_each(|v| *v = 1.0);
+        let start = [0.2 * c * dir[0], 0.2 * c * dir[1]];
+        let (far, f_far) = super::rigid_newton(
+            &m.core,
+            &mut m.ws.solver,
+            &mut m.ws.jac,
+            &mut st,
+            start,
+            load,
+            omega,
+            tol,
+        )
+        .unwrap()
+        .expect("converged from 0.2 C");
+        let (f2, _) = m.reynolds_counts();
+        let gap = (near[0] - far[0]).hypot(near[1] - far[1]);
+        eprintln!(
+            "e = {} C; {} and {} factorisations; points {:.2e} C apart",
+            near[0].hypot(near[1]) / c,
+            f1 - f0,
+            f2,
+            gap / c
+        );
+        for f in [&f_near, &f_far] {
+            let r = super::total_force(&m.core, f, load);
+            assert!(r[0].hypot(r[1]) <= tol, "force residual {r:?} N");
+        }
+        assert!(gap < 2e-7 * c, "points {} C apart", gap / c);
+        assert_eq!((f1 - f0, f2), (6, 20), "factorisations (near, far)");
     }
 
     /// Reynolds factorisations of the rigid isothermal smooth 1 kN / 1000 rpm equilibrium
