@@ -150,3 +150,67 @@ pub(crate) fn invalid(s: impl Into<String>) -> ModelError {
 pub(crate) fn failed(time: f64, failure: Failure) -> ModelError {
     ModelError::NoConvergence { time, failure }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A solver failure reads with its time and its context (the figures a user needs to see
+    /// what failed and by how much), and an equilibrium that smooth surfaces cannot reach says
+    /// why.
+    #[test]
+    fn failures_say_when_what_and_by_how_much() {
+        let coupling = failed(
+            0.0125,
+            Failure::Coupling {
+                iterations: 50,
+                change: 3.2e-3,
+                tolerance: 1e-4,
+            },
+        );
+        assert_eq!(
+            coupling.to_string(),
+            "no convergence at t = 1.250000e-2 s: load-deformation iteration: relative \
+             pressure change 3.200e-3 > 1.0e-4 after 50 iterations"
+        );
+        let equilibrium = |smooth| {
+            failed(
+                0.0,
+                Failure::Equilibrium {
+                    load: 1000.0,
+                    omega: 1e-6,
+                    residual: 12.5,
+                    smooth,
+                },
+            )
+            .to_string()
+        };
+        assert_eq!(
+            equilibrium(false),
+            "no convergence at t = 0.000000e0 s: equilibrium under 1000 N at 1.000e-6 rad/s not \
+             found (force residual 1.250e1 N)"
+        );
+        assert_eq!(
+            equilibrium(true),
+            format!(
+                "{}; smooth surfaces need a shaft speed to carry a load",
+                equilibrium(false)
+            )
+        );
+        let step = failed(
+            0.5,
+            Failure::StepSizeTooSmall {
+                journal: false,
+                step: 1e-9,
+                error: 3.0,
+            },
+        );
+        assert!(
+            step.to_string().ends_with(
+                "thermal step rejected at the minimum step 1.000e-9 s (scaled error \
+                 estimate 3.000e0 > 1)"
+            ),
+            "{step}"
+        );
+    }
+}

@@ -35,7 +35,9 @@ impl FilmWork {
     }
 
     /// Film thickness, coefficients and contact pressure for the journal at `pos` moving at
-    /// `vel`, with the deflection `delta_e` and the state's thermal growth and viscosity.
+    /// `vel`, with the deflection `delta_e` and the state's thermal growth and viscosity. A
+    /// film thicker than 100 clearances anywhere (a deflection or growth gone astray) is
+    /// refused as not finite.
     pub fn fill(
         &mut self,
         core: &Core,
@@ -78,5 +80,43 @@ impl FilmWork {
             *pc = core.contact.pressure(h);
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::model::error::{Failure, ModelError};
+    use crate::model::Model;
+    use crate::params::Params;
+
+    /// A deflection that opens one cell's film beyond 100 clearances is refused there as a
+    /// film that is not finite; one that opens it to 50 clearances is a film.
+    #[test]
+    fn a_film_beyond_a_hundred_clearances_is_refused() {
+        let mut m = Model::new(Params {
+            n_theta: 36,
+            n_z: 8,
+            ..Params::default()
+        })
+        .unwrap();
+        let c = m.core.params.clearance;
+        let st = m.state.clone();
+        let cell = 40;
+        for (open, refused) in [(50.0, false), (100.5, true)] {
+            let mut delta = vec![0.0; st.p.len()];
+            delta[cell] = open * c;
+            let r =
+                m.ws.solver
+                    .film
+                    .fill(&m.core, &st, &delta, [0.0; 2], [0.0; 2]);
+            match r {
+                Err(ModelError::NoConvergence {
+                    failure: Failure::FilmNotFinite { cell: at },
+                    ..
+                }) => assert!(refused && at == cell, "{open} C refused at cell {at}"),
+                Ok(()) => assert!(!refused, "{open} C accepted"),
+                Err(e) => panic!("{open} C: {e}"),
+            }
+        }
     }
 }
