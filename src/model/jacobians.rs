@@ -397,12 +397,18 @@ mod tests {
     /// 36 × 8 Table 5 bearing, isothermal. The eq. 27 tolerance is tightened to 1e-12 (its lower bound) so that
     /// the differences of the coupled solve are not swamped by its own convergence error.
     pub(crate) fn model(rough: bool, elastic: bool) -> Model {
+        model_with(rough, elastic, false)
+    }
+
+    /// As [`model`], with the heat model on or off (on, the elastic shell is built for the
+    /// thermal growth's transfer even without the load–deformation coupling).
+    fn model_with(rough: bool, elastic: bool, thermal: bool) -> Model {
         let mut p = Params::default();
         p.n_theta = 36;
         p.n_z = 8;
         p.roughness_on = rough;
         p.elastic_on = elastic;
-        p.thermal_on = false;
+        p.thermal_on = thermal;
         p.elastic_tolerance = 1e-12;
         p.max_coupling_iterations = 1000;
         Model::new(p).unwrap()
@@ -485,7 +491,10 @@ mod tests {
     }
 
     fn check(rough: bool, elastic: bool, eps: f64, rpm: f64, tol: f64) {
-        let mut m = model(rough, elastic);
+        check_model(model(rough, elastic), elastic, eps, rpm, tol);
+    }
+
+    fn check_model(mut m: Model, elastic: bool, eps: f64, rpm: f64, tol: f64) {
         let c = m.core.params.clearance;
         let omega = rpm * std::f64::consts::PI / 30.0;
         // Journal below centre, rotated 20° with the shaft, moving.
@@ -500,6 +509,9 @@ mod tests {
         // From the final factorisation: back-substitutions only (measured: 2 rigid; 17, with 13
         // Krylov iterations, elastic mixed), no new factorisation.
         assert_eq!(f1 - f0, 0, "the exact stiffness refactorised");
+        if !elastic {
+            assert_eq!(b1 - b0, 2, "rigid: one back-substitution per direction");
+        }
         assert!(
             b1 - b0 <= 2 + KRYLOV_MAX as u64,
             "{} back-substitutions",
@@ -522,7 +534,7 @@ mod tests {
         let fo = nalgebra::Vector2::from(f_omega);
         let fo_fd = nalgebra::Vector2::from(fd.f_omega);
         let eo = (fo - fo_fd).norm() / fo_fd.norm();
-        eprintln!("rough {rough} elastic {elastic}: K {ek:.2e}, D {ed:.2e}, dF/dω {eo:.2e}\nK {k} FD {}\nD {d} FD {}", fd.k, fd.d);
+        eprintln!("rough {} elastic {elastic}: K {ek:.2e}, D {ed:.2e}, dF/dω {eo:.2e}\nK {k} FD {}\nD {d} FD {}", m.core.surfaces.rough, fd.k, fd.d);
         assert!(
             ek < tol,
             "stiffness: relative error {ek:.3e}\nexact {k}\nFD {}",
@@ -593,6 +605,14 @@ mod tests {
     #[test]
     fn rigid_smooth_sensitivities_equal_finite_differences() {
         check(false, false, 0.7, 1000.0, 1e-5);
+    }
+
+    /// With the heat model on and the elastic model off the shell exists (for the thermal
+    /// growth) but the film is rigid: the sensitivities are the rigid ones, two
+    /// back-substitutions, the film damping the coupled one.
+    #[test]
+    fn rigid_sensitivities_with_the_heat_model_on_equal_finite_differences() {
+        check_model(model_with(false, false, true), false, 0.7, 1000.0, 1e-5);
     }
 
     #[test]
