@@ -471,7 +471,8 @@ mod tests {
 
     /// Under a load the asperities cannot carry within 1.5 C (10 MN at rest), the rigid
     /// iteration started at 1.4 C steps outwards (by σ a pass, the film closed) and gives up
-    /// at that bound, after 8 passes (a snapshot), instead of pressing on through its 30.
+    /// at that bound, after 8 passes (a snapshot), instead of pressing on through its 30; the
+    /// whole equilibrium refuses the load (rough: without the smooth-surface hint).
     #[test]
     fn the_rigid_iteration_stops_at_the_bound() {
         let mut m = Model::new(Params {
@@ -508,6 +509,36 @@ mod tests {
         );
         assert!(matches!(r, Ok(None)));
         assert_eq!(f1 - f0, 8, "factorisations");
+        // The whole equilibrium from its own start then refuses the load: the safeguarded
+        // iteration's trials beyond 1.5 C are not solved, and no trial within it falls (a
+        // snapshot of its factorisations pins that path).
+        let mut st = m.state.clone();
+        let (f0, _) = m.reynolds_counts();
+        let r = super::equilibrium(
+            &m.core,
+            &mut m.ws.solver,
+            &mut m.ws.jac,
+            &mut st,
+            load,
+            0.0,
+            None,
+        );
+        let (f1, _) = m.reynolds_counts();
+        match r {
+            Err(ModelError::NoConvergence {
+                failure:
+                    Failure::Equilibrium {
+                        residual, smooth, ..
+                    },
+                ..
+            }) => {
+                eprintln!("refused: residual {residual} N, {} factorisations", f1 - f0);
+                assert!(!smooth, "rough surfaces");
+                assert!(residual > 0.5 * load, "residual {residual} N");
+            }
+            other => panic!("{:?}", other.map(|(p, _)| p)),
+        }
+        assert_eq!(f1 - f0, 84, "factorisations");
     }
 
     /// The equilibrium's Newton step in the log-gap variables: from e = 0.5 C at 30°, a step
