@@ -49,8 +49,6 @@ pub(crate) struct JacobianWork {
     ddelta: Vec<f64>,
     tmp: Vec<f64>,
     pub gmres: Gmres,
-    /// Operator applications of the last coupled sensitivities (statistics).
-    pub krylov_iterations: usize,
     fd_p: Vec<f64>,
     fd_delta: Vec<f64>,
 }
@@ -68,7 +66,6 @@ impl JacobianWork {
             ddelta: vec![0.0; n],
             tmp: vec![0.0; n],
             gmres: Gmres::new(n, KRYLOV_RESTART),
-            krylov_iterations: 0,
             fd_p: vec![0.0; n],
             fd_delta: vec![0.0; n],
         }
@@ -180,7 +177,7 @@ fn coupled_response(
             gmres,
             ..
         } = jw;
-        let info = gmres.solve(
+        gmres.solve(
             |v, y| coupled_operator(film, shell, dpc, tmp, v, y),
             |_| {},
             rhs,
@@ -188,7 +185,6 @@ fn coupled_response(
             SENSITIVITY_RTOL,
             KRYLOV_MAX,
         );
-        jw.krylov_iterations += info.iterations;
         for c in 0..n {
             jw.dh[c] = jw.dh_r[c] + jw.ddelta[c];
         }
@@ -503,7 +499,6 @@ mod tests {
         let vel = [0.3 * c * omega, -0.2 * c * omega];
         let base = solved(&mut m, pos, vel, omega);
         let (f0, b0) = m.reynolds_counts();
-        m.ws.jac.krylov_iterations = 0;
         let k = stiffness_of_last_solve(&m.core, &mut m.ws.solver, &mut m.ws.jac, &base, omega);
         let (f1, b1) = m.reynolds_counts();
         // From the final factorisation: back-substitutions only (measured: 2 rigid; 17, with 13
