@@ -438,8 +438,20 @@ mod tests {
         })
         .unwrap();
         m.coarse = None;
-        let mut st = m.state.clone();
         let load = 1000.0;
+        let (residual, smooth, factorisations) = refused(&mut m, load, 1e-6);
+        assert!(smooth, "smooth surfaces");
+        assert!(
+            residual > 0.9 * load && residual <= load,
+            "residual {residual} N"
+        );
+        assert_eq!(factorisations, 541);
+    }
+
+    /// The equilibrium of `m` from its own state and start under `load` at `omega`, expected to
+    /// be refused: the force residual, whether the surfaces are smooth, the factorisations.
+    fn refused(m: &mut Model, load: f64, omega: f64) -> (f64, bool, u64) {
+        let mut st = m.state.clone();
         let (f0, _) = m.reynolds_counts();
         let r = super::equilibrium(
             &m.core,
@@ -447,9 +459,10 @@ mod tests {
             &mut m.ws.jac,
             &mut st,
             load,
-            1e-6,
+            omega,
             None,
         );
+        let factorisations = m.reynolds_counts().0 - f0;
         match r {
             Err(ModelError::NoConvergence {
                 failure:
@@ -458,15 +471,11 @@ mod tests {
                     },
                 ..
             }) => {
-                assert!(smooth, "smooth surfaces");
-                assert!(
-                    residual > 0.9 * load && residual <= load,
-                    "residual {residual} N"
-                );
+                eprintln!("refused: residual {residual} N, {factorisations} factorisations");
+                (residual, smooth, factorisations)
             }
             other => panic!("{:?}", other.map(|(p, _)| p)),
         }
-        assert_eq!(m.reynolds_counts().0 - f0, 541, "factorisations");
     }
 
     /// Under a load the asperities cannot carry within 1.5 C (10 MN at rest), the rigid
@@ -512,33 +521,10 @@ mod tests {
         // The whole equilibrium from its own start then refuses the load: the safeguarded
         // iteration's trials beyond 1.5 C are not solved, and no trial within it falls (a
         // snapshot of its factorisations pins that path).
-        let mut st = m.state.clone();
-        let (f0, _) = m.reynolds_counts();
-        let r = super::equilibrium(
-            &m.core,
-            &mut m.ws.solver,
-            &mut m.ws.jac,
-            &mut st,
-            load,
-            0.0,
-            None,
-        );
-        let (f1, _) = m.reynolds_counts();
-        match r {
-            Err(ModelError::NoConvergence {
-                failure:
-                    Failure::Equilibrium {
-                        residual, smooth, ..
-                    },
-                ..
-            }) => {
-                eprintln!("refused: residual {residual} N, {} factorisations", f1 - f0);
-                assert!(!smooth, "rough surfaces");
-                assert!(residual > 0.5 * load, "residual {residual} N");
-            }
-            other => panic!("{:?}", other.map(|(p, _)| p)),
-        }
-        assert_eq!(f1 - f0, 84, "factorisations");
+        let (residual, smooth, factorisations) = refused(&mut m, load, 0.0);
+        assert!(!smooth, "rough surfaces");
+        assert!(residual > 0.5 * load, "residual {residual} N");
+        assert_eq!(factorisations, 84);
     }
 
     /// The equilibrium's Newton step in the log-gap variables: from e = 0.5 C at 30°, a step
@@ -684,48 +670,42 @@ mod tests {
     /// afar takes 44): a change in the step, its limit or the seed changes them.
     #[test]
     fn a_rough_rigid_point_converges_in_the_interleaved_iteration() {
-        let (mut m, load, omega, tol) = rough_rigid_72x16();
+        // The rigid iteration of a fresh model from `start` (the closed-form start if None,
+        // else every cell seeded pressurised): its point, forces and factorisations.
+        let from = |start: Option<f64>| {
+            let (mut m, load, omega, tol) = rough_rigid_72x16();
+            let (c, dir) = (m.core.params.clearance, m.core.load_dir);
+            let mut st = m.state.clone();
+            let start = match start {
+                None => super::closed_form_start(&m.core, &mut m.ws.solver, &mut st, load, omega),
+                Some(e) => {
+                    st.p.iter_mut().for_each(|v| *v = 1.0);
+                    [e * c * dir[0], e * c * dir[1]]
+                }
+            };
+            let (f0, _) = m.reynolds_counts();
+            let (pos, f) = super::rigid_newton(
+                &m.core,
+                &mut m.ws.solver,
+                &mut m.ws.jac,
+                &mut st,
+                start,
+                load,
+                omega,
+                tol,
+            )
+            .unwrap()
+            .unwrap_or_else(|| panic!("not converged from {start:?}"));
+            (pos, f, m.reynolds_counts().0 - f0)
+        };
+        let (m, load, _, tol) = rough_rigid_72x16();
         let c = m.core.params.clearance;
-        let mut st = m.state.clone();
-        let (f0, _) = m.reynolds_counts();
-        let start = super::closed_form_start(&m.core, &mut m.ws.solver, &mut st, load, omega);
-        let (near, f_near) = super::rigid_newton(
-            &m.core,
-            &mut m.ws.solver,
-            &mut m.ws.jac,
-            &mut st,
-            start,
-            load,
-            omega,
-            tol,
-        )
-        .unwrap()
-        .expect("converged from the closed-form start");
-        let (f1, _) = m.reynolds_counts();
-
-        let (mut m, ..) = rough_rigid_72x16();
-        let dir = m.core.load_dir;
-        let mut st = m.state.clone();
-        st.p.iter_mut().for_each(|v| *v = 1.0);
-        let start = [0.2 * c * dir[0], 0.2 * c * dir[1]];
-        let (far, f_far) = super::rigid_newton(
-            &m.core,
-            &mut m.ws.solver,
-            &mut m.ws.jac,
-            &mut st,
-            start,
-            load,
-            omega,
-            tol,
-        )
-        .unwrap()
-        .expect("converged from 0.2 C");
-        let (f2, _) = m.reynolds_counts();
+        let ((near, f_near, f1), (far, f_far, f2)) = (from(None), from(Some(0.2)));
         let gap = (near[0] - far[0]).hypot(near[1] - far[1]);
         eprintln!(
             "e = {} C; {} and {} factorisations; points {:.2e} C apart",
             near[0].hypot(near[1]) / c,
-            f1 - f0,
+            f1,
             f2,
             gap / c
         );
@@ -734,7 +714,7 @@ mod tests {
             assert!(r[0].hypot(r[1]) <= tol, "force residual {r:?} N");
         }
         assert!(gap < 2e-7 * c, "points {} C apart", gap / c);
-        assert_eq!((f1 - f0, f2), (6, 20), "factorisations (near, far)");
+        assert_eq!((f1, f2), (6, 20), "factorisations (near, far)");
     }
 
     /// Reynolds factorisations of the rigid isothermal smooth 1 kN / 1000 rpm equilibrium
