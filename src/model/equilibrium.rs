@@ -204,12 +204,13 @@ fn rigid_newton(
             f.coupling_iterations = 1;
             return Ok(Some((pos, f)));
         }
-        let limit = step_limit(core, &film.h);
+        // The rough step's limit (the smooth one is taken in the log of the gap instead).
+        let limit = core.surfaces.rough.then(|| step_limit(core, &film.h));
         let k = stiffness_of_last_solve(core, solver, jw, st, omega);
         let Some(step) = k.lu().solve(&nalgebra::Vector2::new(-r[0], -r[1])) else {
             return Ok(None);
         };
-        if core.surfaces.rough {
+        if let Some(limit) = limit {
             let s = 1.0f64.min(limit / step.norm().max(1e-300));
             pos = [pos[0] + s * step[0], pos[1] + s * step[1]];
         } else {
