@@ -57,7 +57,7 @@ declare -A TESTS=(
     [thermal]="--lib --test thermal"
     [fmi2]="--lib --test fmi_abi --test fmi_model_description --test fmi_robust --test fmi_params"
     [driver]="--lib --test core --test cli"
-    [model]="--lib --test cli --test core --test elastic --test fmi_abi --test stepping --test tehd -- --skip full_model_startup_trends_and_isothermal_comparison --skip a_huge_communication_step_costs_what_the_physics_needs"
+    [model]="--lib --test cli --test core --test elastic --test fmi_abi --test limits --test stepping --test tehd -- --skip full_model_startup_trends_and_isothermal_comparison --skip a_huge_communication_step_costs_what_the_physics_needs"
 )
 # (`::` selects every unit test: their names are module paths, the integration tests' are not.
 # `model` leaves out its two slowest tests (the whole default-grid start-up, 20–130 s, and the
