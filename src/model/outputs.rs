@@ -190,3 +190,110 @@ pub(crate) fn outputs(
         max_thermal_expansion: max_exp,
     }
 }
+
+#[cfg(test)]
+mod tests {
+    //! Each output against its definition, recomputed from the state and the film it came from.
+    use super::*;
+    use crate::model::{Model, StepInputs};
+    use crate::params::Params;
+
+    /// A rough 36 × 8 bearing with the heat model, loaded 30° off the vertical so that the
+    /// attitude angle depends on both components of the load direction, spun up for 4 ms
+    /// (contact and film pressure both present, the film warmed).
+    fn rubbing() -> Model {
+        let mut p = Params::default();
+        p.n_theta = 36;
+        p.n_z = 8;
+        p.elastic_on = false;
+        p.load_angle = -std::f64::consts::FRAC_PI_2 + std::f64::consts::FRAC_PI_6;
+        let mut m = Model::new(p).unwrap();
+        m.initialize(0.0, 1000.0).unwrap();
+        let w = 300.0 * std::f64::consts::PI / 30.0;
+        for k in 0..4 {
+            let inputs = StepInputs {
+                speed: if k == 0 { 0.0 } else { w },
+                speed_rate: if k == 0 { w / 1e-3 } else { 0.0 },
+                load: 1000.0,
+            };
+            m.step(1e-3, &inputs).unwrap();
+        }
+        m
+    }
+
+    /// docs/model.md §13, each output by another route than the code's (hypot for the
+    /// magnitudes, the angle between the vectors by atan2 of their cross and dot products):
+    /// equal to round-off (a few ulps; 1e-12 relative), on a state where every output is
+    /// nonzero.
+    #[test]
+    fn outputs_follow_their_definitions() {
+        let m = rubbing();
+        let (core, st, film) = (&m.core, &m.state, &m.ws.solver.film);
+        let p = &core.params;
+        let o = *m.outputs();
+        assert_eq!(
+            o,
+            outputs(core, film, m.ws.thermal.as_ref().map(|l| &l.model), st)
+        );
+        let close = |a: f64, b: f64, what: &str| {
+            assert!((a - b).abs() <= 1e-12 * b.abs(), "{what}: {a:e} vs {b:e}");
+            assert!(b != 0.0, "{what} is zero: the case does not test it");
+        };
+        let [x, y] = st.pos;
+        assert_eq!((o.journal_x, o.journal_y), (x, y));
+        close(o.eccentricity_ratio, x.hypot(y) / p.clearance, "ε");
+        let [lx, ly] = [p.load_angle.cos(), p.load_angle.sin()];
+        let attitude = (x * ly - y * lx).abs().atan2(x * lx + y * ly);
+        close(o.attitude_angle, attitude, "attitude angle");
+        let f = &st.forces;
+        close(o.contact_force, f.f_c[0].hypot(f.f_c[1]), "contact force");
+        close(o.hydrodynamic_force, f.f_h[0].hypot(f.f_h[1]), "film force");
+        close(
+            o.friction_torque,
+            f.friction * (p.bearing_radius - p.clearance),
+            "friction torque",
+        );
+        let fb = (f.f_h[0] + f.f_c[0]).hypot(f.f_h[1] + f.f_c[1]);
+        close(
+            o.friction_coefficient,
+            f.friction / fb,
+            "friction coefficient",
+        );
+        let max = |v: &[f64]| v.iter().fold(f64::NEG_INFINITY, |a, &b| a.max(b));
+        let t = &st.thermal;
+        let t_max = max(&t.shell).max(max(&t.film)).max(max(&t.journal));
+        assert_eq!(o.max_temperature, t_max);
+        assert!(
+            t_max > p.oil_supply_temperature + 0.1,
+            "the film warmed: {t_max}"
+        );
+        let h_min = -max(&film.h.iter().map(|h| -h).collect::<Vec<_>>());
+        assert_eq!(o.min_film_thickness, h_min);
+        // In contact the mean planes overlap (measured −0.04 µm): the minimum is negative.
+        assert!(h_min < 0.0, "{h_min:e}");
+        close(o.max_fluid_pressure, max(&st.p), "peak film pressure");
+        close(
+            o.max_contact_pressure,
+            max(&film.pc),
+            "peak contact pressure",
+        );
+        // The attitude is measured from the load line, not from the vertical: the journal
+        // sits within a right angle of the (off-vertical) load.
+        assert!(o.attitude_angle > 0.0 && o.attitude_angle < std::f64::consts::FRAC_PI_2);
+    }
+
+    /// The two guarded quotients: at the centre, with no force, the attitude angle and the
+    /// friction coefficient are 0 (not 0/0); without the heat model the temperature is the
+    /// supply temperature.
+    #[test]
+    fn outputs_at_the_centre_without_force_or_heat_model() {
+        let m = rubbing();
+        let mut st = m.state.clone();
+        st.pos = [0.0; 2];
+        st.forces = Default::default();
+        let o = outputs(&m.core, &m.ws.solver.film, None, &st);
+        assert_eq!((o.eccentricity_ratio, o.attitude_angle), (0.0, 0.0));
+        assert_eq!((o.friction_coefficient, o.friction_torque), (0.0, 0.0));
+        assert_eq!(o.max_temperature, m.core.params.oil_supply_temperature);
+    }
+}
