@@ -34,16 +34,6 @@ pub enum Limit {
     LoadBeyondCapacity { load: f64, capacity: f64 },
 }
 
-impl Limit {
-    /// The value of the FMU's `status` output for this limit (see the variable table).
-    pub fn code(&self) -> i32 {
-        match self {
-            Limit::ThermalSeizure { .. } => 1,
-            Limit::LoadBeyondCapacity { .. } => 2,
-        }
-    }
-}
-
 impl fmt::Display for Limit {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
