@@ -401,3 +401,298 @@ impl State {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    //! What a restored state must pass, field by field, and the copy that restores it.
+    use super::*;
+    use crate::model::Model;
+    use crate::params::Params;
+
+    /// A 36 × 8 bearing with the heat model (every thermal field sized), stepped at speed
+    /// past a heat step, so that the controllers, the rates and the lagged Jacobians are set.
+    fn stepped() -> (Params, State) {
+        let mut p = Params::default();
+        p.n_theta = 36;
+        p.n_z = 8;
+        p.elastic_on = false;
+        let mut m = Model::new(p.clone()).unwrap();
+        m.initialize(0.0, 1000.0).unwrap();
+        let w = 300.0 * std::f64::consts::PI / 30.0;
+        for k in 0..3 {
+            let inputs = StepInputs {
+                speed: if k == 0 { 0.0 } else { w },
+                speed_rate: if k == 0 { w / 1e-3 } else { 0.0 },
+                load: 1000.0,
+            };
+            m.step(1e-3, &inputs).unwrap();
+        }
+        (p, m.state().clone())
+    }
+
+    fn refused(p: &Params, s: &State, what: &str) {
+        match Model::check_state(p, s) {
+            Ok(()) => panic!("accepted: {what}"),
+            Err(e) => assert!(e.to_string().contains(what), "{e} (expected: {what})"),
+        }
+    }
+
+    /// Every length, every finite value, the positive and non-negative fields, the
+    /// eccentricity bound and the pending heat time: each broken alone is refused with its
+    /// name; each bound itself is accepted.
+    #[test]
+    fn check_refuses_each_broken_field_by_name() {
+        let (p, s) = stepped();
+        Model::check_state(&p, &s).unwrap();
+        type Field = fn(&mut State) -> &mut Vec<f64>;
+        let vectors: [(&str, Field); 15] = [
+            ("p", |s| &mut s.p),
+            ("delta_e", |s| &mut s.delta_e),
+            ("delta_prev", |s| &mut s.delta_prev),
+            ("delta_tb", |s| &mut s.delta_tb),
+            ("eta", |s| &mut s.eta),
+            ("delta_tj", |s| &mut s.delta_tj),
+            ("field_rates.ln_eta", |s| &mut s.field_rates.ln_eta),
+            ("field_rates.delta_tb", |s| &mut s.field_rates.delta_tb),
+            ("field_rates.delta_tj", |s| &mut s.field_rates.delta_tj),
+            ("thermal.shell", |s| &mut s.thermal.shell),
+            ("thermal.film", |s| &mut s.thermal.film),
+            ("thermal.journal", |s| &mut s.thermal.journal),
+            ("thermal_rate.shell", |s| &mut s.thermal_rate.shell),
+            ("thermal_rate.film", |s| &mut s.thermal_rate.film),
+            ("thermal_rate.journal", |s| &mut s.thermal_rate.journal),
+        ];
+        for (name, field) in vectors {
+            let mut t = s.clone();
+            field(&mut t).pop();
+            refused(&p, &t, &format!("{name} has "));
+            let mut t = s.clone();
+            let v = field(&mut t);
+            let k = v.len() - 1;
+            v[k] = f64::INFINITY;
+            refused(&p, &t, &format!("{name}[{k}] = inf is not finite"));
+        }
+        type Scalar = fn(&mut State) -> &mut f64;
+        let scalars: [(&str, Scalar); 30] = [
+            ("time[0]", |s| &mut s.time),
+            ("thermal_pending[1]", |s| &mut s.thermal_pending),
+            ("friction[2]", |s| &mut s.forces.friction),
+            ("forces.omega[3]", |s| &mut s.forces.omega),
+            ("h_next[4]", |s| &mut s.h_next),
+            ("h_heat_next[5]", |s| &mut s.h_heat_next),
+            ("h_heat_prev[6]", |s| &mut s.h_heat_prev),
+            ("h_prev[7]", |s| &mut s.h_prev),
+            ("fields_time[8]", |s| &mut s.fields_time),
+            ("pos[1]", |s| &mut s.pos[1]),
+            ("vel[0]", |s| &mut s.vel[0]),
+            ("forces.f_h[1]", |s| &mut s.forces.f_h[1]),
+            ("forces.f_c[0]", |s| &mut s.forces.f_c[0]),
+            ("jac_k[3]", |s| &mut s.jac_k[3]),
+            ("jac_d[2]", |s| &mut s.jac_d[2]),
+            ("f_omega[1]", |s| &mut s.f_omega[1]),
+            ("f_fields[0]", |s| &mut s.f_fields[0]),
+            ("outputs (position, forces)[0]", |s| {
+                &mut s.outputs.journal_x
+            }),
+            ("outputs (position, forces)[5]", |s| {
+                &mut s.outputs.hydrodynamic_force
+            }),
+            ("outputs (friction, temperature)[0]", |s| {
+                &mut s.outputs.friction_torque
+            }),
+            ("outputs (friction, temperature)[2]", |s| {
+                &mut s.outputs.max_temperature
+            }),
+            ("outputs (film, pressures)[0]", |s| {
+                &mut s.outputs.min_film_thickness
+            }),
+            ("outputs (film, pressures)[2]", |s| {
+                &mut s.outputs.max_contact_pressure
+            }),
+            ("outputs (clearance, expansion)[0]", |s| {
+                &mut s.outputs.effective_clearance
+            }),
+            ("outputs (clearance, expansion)[1]", |s| {
+                &mut s.outputs.max_thermal_expansion
+            }),
+            ("outputs (position, forces)[3]", |s| {
+                &mut s.outputs.attitude_angle
+            }),
+            ("outputs (friction, temperature)[1]", |s| {
+                &mut s.outputs.friction_coefficient
+            }),
+            ("outputs (film, pressures)[1]", |s| {
+                &mut s.outputs.max_fluid_pressure
+            }),
+            ("outputs (position, forces)[1]", |s| {
+                &mut s.outputs.journal_y
+            }),
+            ("outputs (position, forces)[4]", |s| {
+                &mut s.outputs.contact_force
+            }),
+        ];
+        for (name, field) in scalars {
+            let mut t = s.clone();
+            *field(&mut t) = f64::NAN;
+            refused(&p, &t, &format!("{name} = NaN is not finite"));
+        }
+        // Positive: viscosity and absolute temperatures (0 refused); non-negative: pressure,
+        // the step-size controllers and the speed (0 accepted, below refused).
+        let positive: [(&str, Field); 4] = [
+            ("eta", |s| &mut s.eta),
+            ("thermal.shell", |s| &mut s.thermal.shell),
+            ("thermal.film", |s| &mut s.thermal.film),
+            ("thermal.journal", |s| &mut s.thermal.journal),
+        ];
+        for (name, field) in positive {
+            let mut t = s.clone();
+            field(&mut t)[3] = 0.0;
+            refused(&p, &t, &format!("{name}[3] = 0 is not positive"));
+        }
+        let mut t = s.clone();
+        t.p[5] = 0.0;
+        Model::check_state(&p, &t).unwrap();
+        t.p[5] = -1.0;
+        refused(&p, &t, "p[5] = -1 Pa is negative");
+        let steps: [Scalar; 4] = [
+            |s| &mut s.h_next,
+            |s| &mut s.h_heat_next,
+            |s| &mut s.h_heat_prev,
+            |s| &mut s.h_prev,
+        ];
+        for field in steps {
+            let mut t = s.clone();
+            *field(&mut t) = 0.0;
+            Model::check_state(&p, &t).unwrap();
+            *field(&mut t) = -1e-9;
+            refused(&p, &t, "step-size controller: negative step");
+        }
+        let mut t = s.clone();
+        t.forces.omega = 0.0;
+        Model::check_state(&p, &t).unwrap();
+        t.forces.omega = -1e-3;
+        refused(&p, &t, "forces.omega = -0.001 rad/s is negative");
+        // The eccentricity bound, 1.5 C exactly (hypot of (1.5 C, 0) is exact) and beyond.
+        let mut t = s.clone();
+        t.pos = [0.0, -1.5 * p.clearance];
+        Model::check_state(&p, &t).unwrap();
+        t.pos = [1.2 * p.clearance, -1.2 * p.clearance];
+        refused(
+            &p,
+            &t,
+            "eccentricity 1.697 clearances, beyond the limit of 1.5",
+        );
+        // The pending heat time within [0, 2 thermal steps], both ends included.
+        let mut t = s.clone();
+        for ok in [0.0, 2.0 * p.thermal_step] {
+            t.thermal_pending = ok;
+            Model::check_state(&p, &t).unwrap();
+        }
+        for bad in [-1e-12, 2.0 * p.thermal_step * (1.0 + 1e-12)] {
+            t.thermal_pending = bad;
+            refused(&p, &t, "is outside [0, 2 x solver.thermal_step]");
+        }
+    }
+
+    /// `copy_from` (what a restore does) copies every field: into an empty state, whose
+    /// every field differs from a stepped one's, it gives the stepped state itself.
+    #[test]
+    fn copy_from_copies_every_field() {
+        let (_, mut s) = stepped();
+        // Between heat steps (the stepped state ends on one).
+        s.thermal_pending = 2.5e-5;
+        let mut t = State::empty();
+        t.copy_from(&s);
+        assert_eq!(t, s);
+        // The stepped state's scalars are not the empty state's (else the equality above
+        // would not show that they are copied).
+        let e = State::empty();
+        for (k, (a, b)) in [
+            (s.time, e.time),
+            (s.thermal_pending, e.thermal_pending),
+            (s.h_next, e.h_next),
+            (s.h_heat_next, e.h_heat_next),
+            (s.h_heat_prev, e.h_heat_prev),
+            (s.h_prev, e.h_prev),
+            (s.fields_time, e.fields_time),
+            (s.f_fields[0], e.f_fields[0]),
+            (s.f_omega[0], e.f_omega[0]),
+            (s.jac_k[0], e.jac_k[0]),
+            (s.jac_d[0], e.jac_d[0]),
+            (s.vel[0], e.vel[0]),
+            (s.pos[0], e.pos[0]),
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            assert_ne!(a, b, "scalar {k}");
+        }
+        assert_ne!(s.jac_age, e.jac_age);
+        assert_ne!(s.initialized, e.initialized);
+        assert_ne!(s.forces, e.forces);
+        assert_ne!(s.outputs, e.outputs);
+    }
+
+    /// The initial equilibrium is solved at the paper's near-zero speed, 0.001 rpm: its
+    /// forces carry that speed.
+    #[test]
+    fn the_initial_equilibrium_is_at_a_thousandth_of_an_rpm() {
+        let p = Params {
+            n_theta: 36,
+            n_z: 8,
+            thermal_on: false,
+            elastic_on: false,
+            ..Params::default()
+        };
+        let mut m = Model::new(p).unwrap();
+        m.initialize(0.0, 1000.0).unwrap();
+        let rpm = 1e-3;
+        let omega = rpm * 2.0 * std::f64::consts::PI / 60.0;
+        assert!((m.state().forces.omega - omega).abs() <= 1e-15 * omega);
+        assert_eq!(INITIAL_SPEED, m.state().forces.omega);
+    }
+
+    /// The heat model's fields in the film move on along their rates: ln η, δ_T,B and δ_T,J
+    /// linearly in time (so η by the factor exp(rate·dt)), the cells of zero rate unchanged,
+    /// nothing at the fields' own time. The same operations as the code's: equal exactly.
+    #[test]
+    fn advance_fields_moves_the_fields_along_their_rates() {
+        let (_, mut s) = stepped();
+        let n = s.eta.len();
+        let nz = s.delta_tj.len();
+        s.fields_time = 0.25;
+        s.field_rates.ln_eta = (0..n)
+            .map(|c| {
+                if c % 3 == 0 {
+                    0.0
+                } else {
+                    -2.0 + 0.1 * c as f64
+                }
+            })
+            .collect();
+        s.field_rates.delta_tb = (0..n).map(|c| 1e-7 * (c as f64 - 100.0)).collect();
+        s.field_rates.delta_tj = (0..nz).map(|k| 3e-7 * (k as f64 + 1.0)).collect();
+        let before = s.clone();
+        s.advance_fields(0.25);
+        assert_eq!(s, before, "at the fields' own time");
+        let dt = 0.015625; // 2⁻⁶: t − fields_time is exact
+        s.advance_fields(0.25 + dt);
+        assert_eq!(s.fields_time, 0.25 + dt);
+        for c in 0..n {
+            let q = before.field_rates.ln_eta[c];
+            let eta = before.eta[c] * (q * dt).exp();
+            assert_eq!(s.eta[c], eta, "cell {c}");
+            if q == 0.0 {
+                assert_eq!(s.eta[c], before.eta[c]);
+            } else {
+                assert_ne!(s.eta[c], before.eta[c]);
+            }
+            let d = before.delta_tb[c] + before.field_rates.delta_tb[c] * dt;
+            assert_eq!(s.delta_tb[c], d, "cell {c}");
+        }
+        for k in 0..nz {
+            let d = before.delta_tj[k] + before.field_rates.delta_tj[k] * dt;
+            assert_eq!(s.delta_tj[k], d, "row {k}");
+        }
+    }
+}
