@@ -55,3 +55,52 @@ impl AddAssign for StepStats {
         self.thermal_film_solves += o.thermal_film_solves;
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `+=` adds each counter to its own (the running total of a model is made by it, and a
+    /// test that compares that total with a sum made by the same `+=` cannot see it broken).
+    #[test]
+    fn adding_statistics_adds_each_counter() {
+        let counters = |s: &StepStats| {
+            [
+                s.steps_accepted,
+                s.steps_rejected,
+                s.steps_failed,
+                s.steps_forced,
+                s.kink_retries,
+                s.reynolds_solves,
+                s.coupling_passes,
+                s.back_substitutions,
+                s.stiffness_updates,
+                s.thermal_steps,
+                s.thermal_rejected,
+                s.thermal_solves,
+                s.thermal_film_solves,
+            ]
+        };
+        let from = |v: [u64; 13]| StepStats {
+            steps_accepted: v[0],
+            steps_rejected: v[1],
+            steps_failed: v[2],
+            steps_forced: v[3],
+            kink_retries: v[4],
+            reynolds_solves: v[5],
+            coupling_passes: v[6],
+            back_substitutions: v[7],
+            stiffness_updates: v[8],
+            thermal_steps: v[9],
+            thermal_rejected: v[10],
+            thermal_solves: v[11],
+            thermal_film_solves: v[12],
+        };
+        let a: [u64; 13] = std::array::from_fn(|i| 3 + i as u64);
+        let b: [u64; 13] = std::array::from_fn(|i| 1000 * (i as u64 + 1));
+        let mut s = from(a);
+        assert_eq!(counters(&s), a);
+        s += from(b);
+        assert_eq!(counters(&s), std::array::from_fn(|i| a[i] + b[i]));
+    }
+}
