@@ -325,7 +325,7 @@ pub(crate) fn commit_heat(link: &ThermalLink, st: &mut State) {
 #[cfg(test)]
 mod tests {
     use crate::driver::{run, History};
-    use crate::model::{Model, Outputs};
+    use crate::model::{Model, Outputs, StepStats};
     use crate::params::Params;
 
     /// The first 10 ms of the Table 5 start-up, full model on 36 × 8, the heat solves to
@@ -375,5 +375,108 @@ mod tests {
         let c = Params::default().clearance;
         assert!((o_loose.journal_x - o_tight.journal_x).abs() < 1e-6 * c);
         assert!((o_loose.journal_y - o_tight.journal_y).abs() < 1e-6 * c);
+    }
+
+    /// The Table 5 start-up on 36 × 8 from rest (the full model: rough, elastic, heat), by
+    /// the fixed-step scheme: linearly implicit Euler at 2e-5 s, heat steps of 1e-4 s, in
+    /// communication steps of 1e-4 s over the speed ramp; `tweak` changes the parameters.
+    fn fixed_scheme(tweak: impl Fn(&mut Params)) -> Model {
+        let mut p = Params {
+            n_theta: 36,
+            n_z: 8,
+            integrator: crate::params::Integrator::LinearlyImplicit,
+            internal_step: 2e-5,
+            ..Params::default()
+        };
+        tweak(&mut p);
+        let mut m = Model::new(p).unwrap();
+        m.initialize(0.0, 1000.0).unwrap();
+        m
+    }
+
+    fn ramp_step(m: &mut Model, k: usize) -> Result<(), crate::model::ModelError> {
+        let rate = 1000.0 * std::f64::consts::PI / 30.0 / 0.1;
+        let inputs = crate::model::StepInputs {
+            speed: rate * k as f64 * 1e-4,
+            speed_rate: rate,
+            load: 1000.0,
+        };
+        m.step(1e-4, &inputs)
+    }
+
+    /// The fixed-step scheme's heat step (paper eq. 28 iterated with the film): one per
+    /// thermal step, each of at least two passes (a heat solve and a film solve each), the
+    /// viscosity that of the film temperatures it ends with, and a replay from a restored
+    /// state bit-identical (each heat step's first solve starts from a zero increment, not
+    /// from the last step's).
+    #[test]
+    fn the_fixed_step_scheme_iterates_each_heat_step() {
+        let mut m = fixed_scheme(|_| {});
+        for k in 0..5 {
+            ramp_step(&mut m, k).unwrap();
+        }
+        let mid = m.state().clone();
+        for k in 5..10 {
+            ramp_step(&mut m, k).unwrap();
+        }
+        let s = *m.total_stats();
+        assert_eq!(s.thermal_steps, 10, "{s:?}");
+        assert_eq!(s.thermal_solves, s.thermal_film_solves, "{s:?}");
+        assert!(s.thermal_solves >= 2 * s.thermal_steps, "{s:?}");
+        // The whole work as a snapshot, as `solver_statistics_of_a_short_run_are_pinned` does
+        // for the error-controlled scheme (deterministic: a change meant to alter the work
+        // updates it): two passes per heat step here, 1e-4 s steps changing T_max by far less
+        // than the tolerance after the first.
+        let pinned = StepStats {
+            steps_accepted: 50,
+            steps_rejected: 0,
+            steps_failed: 0,
+            steps_forced: 0,
+            kink_retries: 0,
+            reynolds_solves: 148,
+            coupling_passes: 141,
+            back_substitutions: 1183,
+            stiffness_updates: 7,
+            thermal_steps: 10,
+            thermal_rejected: 0,
+            thermal_solves: 20,
+            thermal_film_solves: 20,
+        };
+        assert_eq!(s, pinned);
+        let end = m.state().clone();
+        assert_eq!(end.thermal_pending, 0.0);
+        let p = m.params().clone();
+        let link = m.ws.thermal.as_ref().unwrap();
+        let mut t_film = vec![0.0; end.eta.len()];
+        link.model.film_mean_temperature(&end.thermal, &mut t_film);
+        for (c, t) in t_film.iter().enumerate() {
+            assert_eq!(end.eta[c], super::viscosity(&p, *t), "cell {c}");
+        }
+        assert!(end.outputs.max_temperature > p.oil_supply_temperature + 0.05);
+        m.set_state(&mid).unwrap();
+        for k in 5..10 {
+            ramp_step(&mut m, k).unwrap();
+        }
+        assert_eq!(*m.state(), end, "replayed from the restored state");
+    }
+
+    /// A heat step whose eq. 28 iteration does not converge within the cap of passes fails
+    /// with the reason (tolerance 1e-14, two passes), and the fixed-step scheme, its retries
+    /// at a quarter of the step failing alike, gives up below the minimum step.
+    #[test]
+    fn a_heat_step_beyond_its_pass_cap_fails_with_the_reason() {
+        let mut m = fixed_scheme(|p| {
+            // Rigid: the cap applies to the load–deformation passes too.
+            p.elastic_on = false;
+            p.thermal_tolerance = 1e-14;
+            p.max_coupling_iterations = 2;
+        });
+        let e = ramp_step(&mut m, 0).err().expect("refused");
+        assert!(
+            e.to_string().contains(
+                "temperature-viscosity iteration (eq. 28) not within 1.0e-14 after 2 passes"
+            ),
+            "{e}"
+        );
     }
 }
