@@ -465,3 +465,29 @@ impl Model {
         Ok(f)
     }
 }
+
+#[cfg(test)]
+pub(crate) mod test_support {
+    //! A model in a rubbing start-up, for the unit tests of the state and the outputs.
+    use super::{Model, StepInputs};
+    use crate::params::Params;
+
+    /// The 36 × 8 bearing of `p` (its grid set here) at 1 kN, spun up from rest to 300 rpm
+    /// within the first millisecond (a ramp: a speed jump is not an input the journal
+    /// integrator accepts at rest) and held, `ms` communication steps of 1 ms in all.
+    pub(crate) fn spun_up(mut p: Params, ms: usize) -> Model {
+        (p.n_theta, p.n_z) = (36, 8);
+        let mut m = Model::new(p).unwrap();
+        m.initialize(0.0, 1000.0).unwrap();
+        let w = 300.0 * std::f64::consts::PI / 30.0;
+        for k in 0..ms {
+            let inputs = StepInputs {
+                speed: if k == 0 { 0.0 } else { w },
+                speed_rate: if k == 0 { w / 1e-3 } else { 0.0 },
+                load: 1000.0,
+            };
+            m.step(1e-3, &inputs).unwrap();
+        }
+        m
+    }
+}

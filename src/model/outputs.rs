@@ -195,30 +195,19 @@ pub(crate) fn outputs(
 mod tests {
     //! Each output against its definition, recomputed from the state and the film it came from.
     use super::*;
-    use crate::model::{Model, StepInputs};
+    use crate::model::Model;
     use crate::params::Params;
 
     /// A rough 36 × 8 bearing with the heat model, loaded 30° off the vertical so that the
     /// attitude angle depends on both components of the load direction, spun up for 4 ms
     /// (contact and film pressure both present, the film warmed).
     fn rubbing() -> Model {
-        let mut p = Params::default();
-        p.n_theta = 36;
-        p.n_z = 8;
-        p.elastic_on = false;
-        p.load_angle = -std::f64::consts::FRAC_PI_2 + std::f64::consts::FRAC_PI_6;
-        let mut m = Model::new(p).unwrap();
-        m.initialize(0.0, 1000.0).unwrap();
-        let w = 300.0 * std::f64::consts::PI / 30.0;
-        for k in 0..4 {
-            let inputs = StepInputs {
-                speed: if k == 0 { 0.0 } else { w },
-                speed_rate: if k == 0 { w / 1e-3 } else { 0.0 },
-                load: 1000.0,
-            };
-            m.step(1e-3, &inputs).unwrap();
-        }
-        m
+        let p = Params {
+            elastic_on: false,
+            load_angle: -std::f64::consts::FRAC_PI_2 + std::f64::consts::FRAC_PI_6,
+            ..Params::default()
+        };
+        crate::model::test_support::spun_up(p, 4)
     }
 
     /// docs/model.md §13, each output by another route than the code's (hypot for the

@@ -412,22 +412,12 @@ mod tests {
     /// A 36 × 8 bearing with the heat model (every thermal field sized), stepped at speed
     /// past a heat step, so that the controllers, the rates and the lagged Jacobians are set.
     fn stepped() -> (Params, State) {
-        let mut p = Params::default();
-        p.n_theta = 36;
-        p.n_z = 8;
-        p.elastic_on = false;
-        let mut m = Model::new(p.clone()).unwrap();
-        m.initialize(0.0, 1000.0).unwrap();
-        let w = 300.0 * std::f64::consts::PI / 30.0;
-        for k in 0..3 {
-            let inputs = StepInputs {
-                speed: if k == 0 { 0.0 } else { w },
-                speed_rate: if k == 0 { w / 1e-3 } else { 0.0 },
-                load: 1000.0,
-            };
-            m.step(1e-3, &inputs).unwrap();
-        }
-        (p, m.state().clone())
+        let p = Params {
+            elastic_on: false,
+            ..Params::default()
+        };
+        let m = crate::model::test_support::spun_up(p, 3);
+        (m.params().clone(), m.state().clone())
     }
 
     fn refused(p: &Params, s: &State, what: &str) {

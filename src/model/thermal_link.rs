@@ -471,7 +471,7 @@ mod tests {
             p.thermal_tolerance = 1e-14;
             p.max_coupling_iterations = 2;
         });
-        let e = ramp_step(&mut m, 0).err().expect("refused");
+        let e = ramp_step(&mut m, 0).expect_err("refused");
         assert!(
             e.to_string().contains(
                 "temperature-viscosity iteration (eq. 28) not within 1.0e-14 after 2 passes"
