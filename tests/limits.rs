@@ -199,6 +199,9 @@ fn a_run_into_thermal_seizure_ends_with_status_1() {
                     msg.contains("thermal seizure at t = ") && msg.contains("effective clearance"),
                     "{msg}"
                 );
+                // The threshold is the combined roughness (0.550 µm), not 0.
+                let threshold = format!("at or below the {:.3} um the surfaces need", sigma * 1e6);
+                assert!(msg.contains(&threshold), "{msg}");
                 assert_eq!(f.status(), SEIZURE, "{msg}");
                 assert!(
                     t > 0.05,

@@ -100,3 +100,37 @@ pub(crate) fn check_state(p: &Params, before: &State, st: &State) -> Result<(), 
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The capacity is hardness × projected area 2 R_B L (the defaults: 1.05 GPa over 192 mm²),
+    /// and a load of exactly the capacity is carried: only a load beyond it (by one ulp here)
+    /// is refused, with both figures.
+    #[test]
+    fn a_load_of_exactly_the_capacity_is_carried() {
+        let p = Params::default();
+        let w = p.bearing_hardness * (2.0 * p.bearing_radius) * p.bearing_width;
+        assert_eq!(load_capacity(&p), w);
+        assert!(check_capacity(&p, w).is_ok());
+        let above = f64::from_bits(w.to_bits() + 1);
+        match check_capacity(&p, above) {
+            Err(ModelError::Limit(Limit::LoadBeyondCapacity { load, capacity })) => {
+                assert_eq!((load, capacity), (above, w));
+            }
+            other => panic!("{other:?}"),
+        }
+    }
+
+    /// Seizure when the effective clearance reaches the combined roughness σ = √(σ_J² + σ_B²),
+    /// or 0 for smooth surfaces.
+    #[test]
+    fn the_seizure_clearance_is_the_combined_roughness() {
+        let mut p = Params::default();
+        let sigma = p.journal_roughness.hypot(p.bearing_roughness);
+        assert!((seizure_clearance(&p) - sigma).abs() <= 1e-15 * sigma);
+        p.roughness_on = false;
+        assert_eq!(seizure_clearance(&p), 0.0);
+    }
+}
