@@ -841,4 +841,50 @@ mod tests {
             );
         }
     }
+
+    /// The journal state of a step is refused when not finite or beyond 1.5 clearances (the
+    /// FMU's status "journal outside"), with the time and the eccentricity; 1.5 C itself is
+    /// taken. No physical case of the tests reaches it (a load the asperities cannot carry is
+    /// refused before any step), so the check is tested by itself.
+    #[test]
+    fn a_journal_state_beyond_the_bearing_or_not_finite_is_refused() {
+        let m = Model::new(Params {
+            n_theta: 36,
+            n_z: 8,
+            ..Params::default()
+        })
+        .unwrap();
+        let c = m.core.params.clearance;
+        assert!(check_journal(&m.core, &[1.5 * c, 0.0, 1.0, -1.0], 0.5).is_ok());
+        assert!(check_journal(&m.core, &[0.9 * c, 1.2 * c, 0.0, 0.0], 0.5).is_ok());
+        // Beyond along y alone: a lost square would not see it.
+        let e = check_journal(&m.core, &[0.0, -1.6 * c, 0.0, 0.0], 0.25).unwrap_err();
+        match &e {
+            ModelError::NoConvergence {
+                time,
+                failure: Failure::Eccentricity { ratio },
+            } => assert!(*time == 0.25 && (ratio - 1.6).abs() < 1e-15, "{e}"),
+            other => panic!("{other:?}"),
+        }
+        assert!(
+            e.to_string()
+                .contains("journal eccentricity 1.600 exceeds 1.5 clearances"),
+            "{e}"
+        );
+        for k in 0..4 {
+            let mut y = [0.1 * c, 0.2 * c, 0.0, 0.0];
+            y[k] = f64::NAN;
+            let e = check_journal(&m.core, &y, 0.0).unwrap_err();
+            assert!(
+                matches!(
+                    e,
+                    ModelError::NoConvergence {
+                        failure: Failure::StateNotFinite,
+                        ..
+                    }
+                ),
+                "{e}"
+            );
+        }
+    }
 }
