@@ -212,8 +212,9 @@ mod tests {
 
     /// docs/model.md §13, each output by another route than the code's (hypot for the
     /// magnitudes, the angle between the vectors by atan2 of their cross and dot products):
-    /// equal to round-off (a few ulps; 1e-12 relative), on a state where every output is
-    /// nonzero.
+    /// equal to round-off, 1e-15 relative (measured ≤ 1.5e-16), the attitude angle to 2e-14
+    /// (measured 8.6e-15: the code's acos of a cosine loses digits that atan2 keeps), on a
+    /// state where every output is nonzero.
     #[test]
     fn outputs_follow_their_definitions() {
         let m = rubbing();
@@ -224,16 +225,17 @@ mod tests {
             o,
             outputs(core, film, m.ws.thermal.as_ref().map(|l| &l.model), st)
         );
-        let close = |a: f64, b: f64, what: &str| {
-            assert!((a - b).abs() <= 1e-12 * b.abs(), "{what}: {a:e} vs {b:e}");
+        let within = |a: f64, b: f64, rtol: f64, what: &str| {
+            assert!((a - b).abs() <= rtol * b.abs(), "{what}: {a:e} vs {b:e}");
             assert!(b != 0.0, "{what} is zero: the case does not test it");
         };
+        let close = |a: f64, b: f64, what: &str| within(a, b, 1e-15, what);
         let [x, y] = st.pos;
         assert_eq!((o.journal_x, o.journal_y), (x, y));
         close(o.eccentricity_ratio, x.hypot(y) / p.clearance, "ε");
         let [lx, ly] = [p.load_angle.cos(), p.load_angle.sin()];
         let attitude = (x * ly - y * lx).abs().atan2(x * lx + y * ly);
-        close(o.attitude_angle, attitude, "attitude angle");
+        within(o.attitude_angle, attitude, 2e-14, "attitude angle");
         let f = &st.forces;
         close(o.contact_force, f.f_c[0].hypot(f.f_c[1]), "contact force");
         close(o.hydrodynamic_force, f.f_h[0].hypot(f.f_h[1]), "film force");
@@ -256,7 +258,7 @@ mod tests {
             t_max > p.oil_supply_temperature + 0.1,
             "the film warmed: {t_max}"
         );
-        let h_min = -max(&film.h.iter().map(|h| -h).collect::<Vec<_>>());
+        let h_min = film.h.iter().fold(f64::INFINITY, |a, &b| a.min(b));
         assert_eq!(o.min_film_thickness, h_min);
         // In contact the mean planes overlap (measured −0.04 µm): the minimum is negative.
         assert!(h_min < 0.0, "{h_min:e}");
