@@ -89,9 +89,9 @@ fn speed_at(inputs: &StepInputs, t_comm: f64, t: f64) -> f64 {
     (inputs.speed + inputs.speed_rate * (t - t_comm)).max(0.0)
 }
 
-/// Film forces at the start of an internal step: those of the end of the last step unless the
-/// speed jumped between communication steps (or the fields changed: then `forces.omega` was
-/// reset).
+/// Film forces at the start of an internal step: those of the end of the last step (kept in the
+/// state) when they were solved at this speed, else a fresh solve (the speed jumped between
+/// communication steps, or the forces were never solved: no coupling pass).
 /// Returns the forces and whether they were reused.
 fn start_forces(
     core: &Core,
@@ -765,6 +765,7 @@ impl Model {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::INITIAL_SPEED;
     use crate::params::Params;
 
     /// The fields' force rate of a 36 × 8 model (rough, heat model on; with or without the
@@ -839,6 +840,94 @@ mod tests {
                 ([0.0; 2], 0, true),
                 "h = {h}, rate {rate}"
             );
+        }
+    }
+
+    /// An internal step starts from the film forces of the last step's end when they are of
+    /// the same speed (no coupled solve), and solves afresh when the speed differs or when the
+    /// forces were never solved (no coupling pass: `State::empty`'s, at rest like a shaft
+    /// standing still).
+    #[test]
+    fn a_step_reuses_the_last_forces_only_when_solved_at_its_speed() {
+        let mut m = Model::new(Params {
+            n_theta: 16,
+            n_z: 4,
+            elastic_on: false,
+            thermal_on: false,
+            ..Params::default()
+        })
+        .unwrap();
+        m.initialize(0.0, 1000.0).unwrap();
+        let mut st = State::empty();
+        st.copy_from(&m.state);
+        let solved = st.forces;
+        assert!(solved.coupling_iterations > 0 && solved.omega == INITIAL_SPEED);
+        let mut stats = StepStats::default();
+        let (f, reused) =
+            start_forces(&m.core, &mut m.ws, &mut st, INITIAL_SPEED, &mut stats).unwrap();
+        assert!(
+            reused && f == solved && stats.coupling_passes == 0,
+            "{stats:?}"
+        );
+        let (f, reused) =
+            start_forces(&m.core, &mut m.ws, &mut st, 2.0 * INITIAL_SPEED, &mut stats).unwrap();
+        assert!(!reused && f.omega == 2.0 * INITIAL_SPEED, "{f:?}");
+        assert_eq!(stats.coupling_passes, u64::from(f.coupling_iterations));
+        assert!(f.coupling_iterations > 0);
+        st.forces = FilmForces {
+            omega: 0.0,
+            ..FilmForces::default()
+        };
+        let passes = stats.coupling_passes;
+        let (f, reused) = start_forces(&m.core, &mut m.ws, &mut st, 0.0, &mut stats).unwrap();
+        assert!(
+            !reused && f.omega == 0.0 && f.coupling_iterations > 0,
+            "{f:?}"
+        );
+        assert_eq!(
+            stats.coupling_passes,
+            passes + u64::from(f.coupling_iterations)
+        );
+    }
+
+    /// At t = 1e13 s the resolution of t is 2^-9 s (1.95 ms): the internal step (5e-5 s) and the
+    /// heat step (1e-4 s) no longer advance it, while a communication step of 1 ms still ends
+    /// at a later time (t + 1.95 ms). Each scheme refuses the step with the reason instead of
+    /// taking steps that do not move the time (the journal's error-controlled steps without the
+    /// heat model, the heat step's synchronisation point with it, the fixed step), and the
+    /// state is left as it was.
+    #[test]
+    fn a_step_below_the_resolution_of_the_time_is_refused() {
+        let t0 = 1e13;
+        assert!(t0 + 5e-5 == t0 && t0 + 1e-4 == t0 && t0 + 1e-3 > t0);
+        for (integrator, thermal_on) in [
+            (Integrator::Ros2, false),
+            (Integrator::Ros2, true),
+            (Integrator::LinearlyImplicit, false),
+        ] {
+            let mut m = Model::new(Params {
+                n_theta: 16,
+                n_z: 4,
+                elastic_on: false,
+                thermal_on,
+                integrator,
+                ..Params::default()
+            })
+            .unwrap();
+            m.initialize(t0, 1000.0).unwrap();
+            let pos = m.state.pos;
+            let inputs = StepInputs {
+                speed: 10.0,
+                speed_rate: 0.0,
+                load: 1000.0,
+            };
+            let e = m.step(1e-3, &inputs).unwrap_err();
+            let what = format!("{integrator:?}, heat model {thermal_on}: {e}");
+            assert!(
+                e.to_string().contains("is below the resolution of t"),
+                "{what}"
+            );
+            assert!(m.time() == t0 && m.state.pos == pos, "{what}");
         }
     }
 
