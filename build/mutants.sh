@@ -41,6 +41,8 @@ declare -A FILES=(
     [thermal]="src/thermal.rs src/thermal/*.rs"
     [fmi2]="src/fmi2/*.rs"
     [driver]="src/driver.rs"
+    [presets]="src/presets.rs"
+    [profiles]="src/profiles.rs"
     [model]="src/model.rs src/model/*.rs"
 )
 declare -A TESTS=(
@@ -57,6 +59,8 @@ declare -A TESTS=(
     [thermal]="--lib --test thermal"
     [fmi2]="--lib --test fmi_abi --test fmi_model_description --test fmi_robust --test fmi_params"
     [driver]="--lib --test core --test cli"
+    [presets]="--lib --test cli -- presets:: preset"
+    [profiles]="--lib --test profiles -- profiles"
     [model]="--lib --test cli --test core --test elastic --test fmi_abi --test limits --test stepping --test tehd -- --skip full_model_startup_trends_and_isothermal_comparison --skip a_huge_communication_step_costs_what_the_physics_needs"
 )
 # (`::` selects every unit test: their names are module paths, the integration tests' are not.
@@ -64,7 +68,7 @@ declare -A TESTS=(
 # 1000 s step, 14 s, at opt-level 1); cargo runs the binaries in this order and stops at the
 # first that fails, so the cheap ones come first.)
 # Cheapest to test first.
-ORDER="roughness contact anderson dynamics grid film linsolve params reynolds fmi2 thermal elastic driver model"
+ORDER="roughness contact anderson dynamics grid film linsolve params reynolds fmi2 thermal elastic driver presets profiles model"
 
 NICE="nice -n 10"
 # The crate at opt-level 1 (its dependencies stay at opt-level 3, Cargo.toml's package
