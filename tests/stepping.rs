@@ -242,6 +242,18 @@ fn fixed_step_integrators_remain_available() {
     let (f_ros, s_ros) = run(Integrator::Ros2, 2e-5);
     assert_eq!(s_rk4.steps_accepted, 100, "{s_rk4:?}");
     assert_eq!(s_li.steps_accepted, 10, "{s_li:?}");
+    // RK4 is explicit: four film solves a step (three stages and the step's end; the first
+    // stage is the last end's), no stiffness (measured: 402 solves, 4 x 100 and a fresh start
+    // in each communication step). The linearly implicit Euler refreshes its lagged stiffness
+    // and solves the film about once a step (measured: 13 solves, 2 stiffness updates).
+    assert!(
+        s_rk4.stiffness_updates == 0 && s_rk4.reynolds_solves >= 400,
+        "{s_rk4:?}"
+    );
+    assert!(
+        s_li.stiffness_updates > 0 && s_li.reynolds_solves < 40,
+        "{s_li:?}"
+    );
     assert!(s_ros.steps_accepted >= 2, "{s_ros:?}");
     for f in [f_rk4, f_li] {
         assert!((f - f_ros).abs() < 0.01 * LOAD, "{f} vs {f_ros} N");
