@@ -205,4 +205,66 @@ mod tests {
         assert!(Case::builtin("nope").unwrap_err().contains("table5"));
         assert_eq!(base.run.profiles_at.len(), 8);
     }
+
+    /// Every preset's parameters are the model defaults with the values it lists, each as
+    /// written in its file (booleans as 0/1).
+    #[test]
+    fn each_presets_parameters_are_the_values_it_lists() {
+        for (name, _) in BUILTIN {
+            let c = Case::builtin(name).unwrap();
+            let p = c.params().unwrap();
+            for (key, value) in &c.params {
+                let v = match value {
+                    toml::Value::Float(x) => *x,
+                    toml::Value::Integer(i) => *i as f64,
+                    toml::Value::Boolean(b) => f64::from(u8::from(*b)),
+                    other => panic!("{name}: {key} = {other}"),
+                };
+                assert_eq!(p.get(key), Some(v), "{name}: {key}");
+            }
+        }
+        // Not every preset is the defaults (or the check above would not see `params` return
+        // the defaults).
+        let mokhtar = Case::builtin("mokhtar").unwrap().params().unwrap();
+        assert_ne!(mokhtar, Params::default());
+    }
+
+    /// The run values: rpm, ramp and load non-negative, duration and step positive, all
+    /// finite, each bound itself accepted; profile times within [0, duration], both ends
+    /// accepted.
+    #[test]
+    fn run_values_are_checked_at_their_bounds() {
+        let base = Case::builtin("table5").unwrap();
+        let with = |f: &dyn Fn(&mut Run)| {
+            let mut c = base.clone();
+            f(&mut c.run);
+            c.check()
+        };
+        type Field = fn(&mut Run) -> &mut f64;
+        let fields: [(&str, Field, bool); 5] = [
+            ("rpm", |r| &mut r.rpm, false),
+            ("ramp", |r| &mut r.ramp, false),
+            ("duration", |r| &mut r.duration, true),
+            ("load", |r| &mut r.load, false),
+            ("step", |r| &mut r.step, true),
+        ];
+        for (name, field, positive) in fields {
+            for bad in [-1e-300, -1.0, f64::NAN, f64::INFINITY] {
+                let e = with(&|r| *field(r) = bad).unwrap_err();
+                assert!(e.contains(&format!("run.{name} = ")), "{name} = {bad}: {e}");
+            }
+            let zero = with(&|r| *field(r) = 0.0);
+            if positive {
+                assert!(zero.unwrap_err().contains("must be positive"), "{name}");
+            } else {
+                zero.unwrap_or_else(|e| panic!("{name} = 0: {e}"));
+            }
+        }
+        let d = base.run.duration;
+        with(&|r| r.profiles_at = vec![0.0, d]).unwrap();
+        for bad in [-1e-300, d * (1.0 + 1e-15), f64::NAN] {
+            let e = with(&|r| r.profiles_at = vec![0.5 * d, bad]).unwrap_err();
+            assert!(e.contains("run.profiles_at"), "{bad}: {e}");
+        }
+    }
 }

@@ -529,4 +529,40 @@ mod tests {
         assert!(names.contains(&"profile.theta.temperature[12]"));
         assert!(names.contains(&"profile.z.fluid_pressure[16]"));
     }
+
+    /// Each variable reads its own slot (the FMU's profile outputs go through `get`): a
+    /// profile with a distinct value in every slot gives each variable the value its name
+    /// says, the field and index parsed back from the name.
+    #[test]
+    fn each_variable_reads_the_slot_its_name_names() {
+        let mut pr = Profiles::default();
+        for f in 0..N_FIELDS {
+            for j in 0..N_THETA {
+                pr.theta[f][j] = (1000 * f + j) as f64;
+            }
+            for k in 0..N_Z {
+                pr.z[f][k] = (1000 * f + 500 + k) as f64;
+            }
+        }
+        pr.theta_max_temperature = 0.25;
+        pr.theta_max_pressure = 0.75;
+        for v in variables() {
+            let expect = match v.name.as_str() {
+                "profile.z.theta_max_temperature" => 0.25,
+                "profile.z.theta_max_pressure" => 0.75,
+                name => {
+                    let (head, index) = name.trim_end_matches(']').split_once('[').unwrap();
+                    let index: usize = index.parse().unwrap();
+                    let (axial, field) = if let Some(f) = head.strip_prefix("profile.z.") {
+                        (true, f)
+                    } else {
+                        (false, head.strip_prefix("profile.theta.").unwrap())
+                    };
+                    let f = FIELDS.iter().position(|d| d.name == field).unwrap();
+                    (1000 * f + if axial { 500 } else { 0 } + index) as f64
+                }
+            };
+            assert_eq!(pr.get(v.slot), expect, "{}", v.name);
+        }
+    }
 }
