@@ -247,7 +247,9 @@ fn fixed_step_integrators_remain_available() {
     // in each communication step). The linearly implicit Euler refreshes its lagged stiffness
     // and solves the film about once a step (measured: 13 solves, 2 stiffness updates).
     assert!(
-        s_rk4.stiffness_updates == 0 && s_rk4.reynolds_solves >= 400,
+        s_rk4.stiffness_updates == 0
+            && s_rk4.reynolds_solves >= 400
+            && s_rk4.coupling_passes == s_rk4.reynolds_solves,
         "{s_rk4:?}"
     );
     assert!(
@@ -258,6 +260,38 @@ fn fixed_step_integrators_remain_available() {
     for f in [f_rk4, f_li] {
         assert!((f - f_ros).abs() < 0.01 * LOAD, "{f} vs {f_ros} N");
     }
+}
+
+/// At the minimum step a step is taken whatever its error estimate, counted as forced, and the
+/// next is not proposed below the minimum: with tolerances no step can meet (the smallest admissible, 1e-12 relative and 1e-15 m, m/s) and the minimum step equal to the internal step (1e-5 s), 1 ms of the start-up
+/// (16 x 4, rigid, isothermal) takes exactly 100 steps, all forced, none rejected. (Before the
+/// proposal was bounded below, each forced step's estimate shrank the next one by up to 5:
+/// ever smaller forced steps.)
+#[test]
+fn steps_at_the_minimum_are_forced_and_stay_there() {
+    let p = Params {
+        n_theta: 16,
+        n_z: 4,
+        elastic_on: false,
+        thermal_on: false,
+        rtol: 1e-12,
+        atol: 1e-15,
+        atol_velocity: 1e-15,
+        internal_step: 1e-5,
+        min_internal_step: 1e-5,
+        ..Params::default()
+    };
+    let (_, s) = startup(p, 1e-3);
+    assert_eq!(
+        (
+            s.steps_accepted,
+            s.steps_forced,
+            s.steps_rejected,
+            s.steps_failed
+        ),
+        (100, 100, 0, 0),
+        "{s:?}"
+    );
 }
 
 /// Heat-up at constant speed (36 x 8 full model, 1 kN, 1000 rpm from its steady isothermal

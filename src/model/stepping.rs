@@ -23,8 +23,10 @@
 //!
 //! Step-size rule of the error-controlled journal steps: h_new = h·min(4, max(0.2,
 //! 0.9·err^(−1/2))) (the estimate is that of a first-order solution: local error ∝ h²), no
-//! growth in the step after a rejection, at most `solver.max_internal_step`; a journal step cut
-//! short by a synchronisation point keeps its proposal (or more, if its own estimate allows), a
+//! growth in the step after a rejection, at most `solver.max_internal_step` and at least
+//! `solver.min_internal_step` (a forced step's estimate does not shrink the next); a journal
+//! step cut short by a synchronisation point keeps its proposal (or more, if its own estimate
+//! allows), a
 //! heat step cut short by the communication point keeps its proposal or less (the small error
 //! of a short heat step says little about a longer one). The heat model's step follows the
 //! same rule with its own estimate. In steady conditions the estimates vanish and the steps grow geometrically
@@ -489,7 +491,9 @@ fn journal_until(
                     fac = fac.min(1.0);
                 }
                 rejected = false;
-                let h_new = (h * fac).min(p.max_internal_step);
+                // Within [min, max]: a forced step's estimate (> 1) would shrink the next
+                // one below the minimum, and each forced step after it smaller again.
+                let h_new = (h * fac).clamp(p.min_internal_step, p.max_internal_step);
                 // A step cut short by the target keeps the controller's proposal.
                 st.h_next = if last && h < proposed {
                     h_new.max(proposed)
