@@ -894,6 +894,49 @@ mod tests {
         );
     }
 
+    /// The linearly implicit Euler step takes the speed ramp's ∂f/∂t = ∂F/∂ω·ω̇ (the start's
+    /// film, damping and stiffness being those of the start's speed, the step is linear in it):
+    /// one step from the same state under ramps of 0, ω̇ and 2ω̇ moves the journal by amounts
+    /// linear in ω̇ (to round-off: 1e-9 of the difference) and not by nothing. The state is at
+    /// t = 1 s, 50 rad/s, so the ramp's speed anywhere in the step is positive.
+    #[test]
+    fn the_linearly_implicit_step_takes_the_speed_ramps_force_rate() {
+        let p = Params {
+            n_theta: 16,
+            n_z: 4,
+            elastic_on: false,
+            thermal_on: false,
+            integrator: Integrator::LinearlyImplicit,
+            ..Params::default()
+        };
+        let dt = p.internal_step;
+        let step_under = |rate: f64| {
+            let mut m = Model::new(p.clone()).unwrap();
+            m.initialize_at_speed(1.0, 1000.0, 50.0).unwrap();
+            let inputs = StepInputs {
+                speed: 50.0,
+                speed_rate: rate,
+                load: 1000.0,
+            };
+            m.step(dt, &inputs).unwrap();
+            assert_eq!(m.step_stats().steps_accepted, 1);
+            [
+                m.state.pos[0],
+                m.state.pos[1],
+                m.state.vel[0],
+                m.state.vel[1],
+            ]
+        };
+        let (y0, y1, y2) = (step_under(0.0), step_under(1000.0), step_under(2000.0));
+        for i in 0..4 {
+            let (d1, d2) = (y1[i] - y0[i], y2[i] - y0[i]);
+            assert!(
+                d1 != 0.0 && (d2 - 2.0 * d1).abs() <= 1e-9 * d1.abs(),
+                "component {i}: {d1:e}, {d2:e}"
+            );
+        }
+    }
+
     /// At t = 1e13 s the resolution of t is 2^-9 s (1.95 ms): the internal step (5e-5 s) and the
     /// heat step (1e-4 s) no longer advance it, while a communication step of 1 ms still ends
     /// at a later time (t + 1.95 ms). Each scheme refuses the step with the reason instead of
