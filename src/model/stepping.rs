@@ -486,20 +486,8 @@ fn journal_until(
                 if err > 1.0 {
                     stats.steps_forced += 1;
                 }
-                let mut fac = step_factor(err);
-                if rejected {
-                    fac = fac.min(1.0);
-                }
+                st.h_next = next_journal_step(p, h, err, rejected, last, proposed);
                 rejected = false;
-                // Within [min, max]: a forced step's estimate (> 1) would shrink the next
-                // one below the minimum, and each forced step after it smaller again.
-                let h_new = (h * fac).clamp(p.min_internal_step, p.max_internal_step);
-                // A step cut short by the target keeps the controller's proposal.
-                st.h_next = if last && h < proposed {
-                    h_new.max(proposed)
-                } else {
-                    h_new
-                };
             }
             Ok((err, d_used)) => {
                 // The squeeze film's kink: a step whose second stage pressed the journal into
@@ -530,6 +518,33 @@ fn journal_until(
         }
     }
     Ok(())
+}
+
+/// The journal step proposed after an accepted step of length `h` with scaled error estimate
+/// `err` (module header: the step-size rule): h·[`step_factor`], no growth right after a
+/// rejection, within [`solver.min_internal_step`, `solver.max_internal_step`] (a forced step's
+/// estimate, > 1, would otherwise shrink the next below the minimum, and each forced step
+/// after it smaller again). The `last` step of a target (a synchronisation or communication
+/// point) that was cut short of the controller's `proposed` step keeps that proposal, or more;
+/// one stretched onto the target (at most 1 % longer) takes its own estimate.
+fn next_journal_step(
+    p: &crate::params::Params,
+    h: f64,
+    err: f64,
+    after_rejection: bool,
+    last: bool,
+    proposed: f64,
+) -> f64 {
+    let mut fac = step_factor(err);
+    if after_rejection {
+        fac = fac.min(1.0);
+    }
+    let h_new = (h * fac).clamp(p.min_internal_step, p.max_internal_step);
+    if last && h < proposed {
+        h_new.max(proposed)
+    } else {
+        h_new
+    }
 }
 
 /// t is so large that the step h is below its resolution.
@@ -935,6 +950,36 @@ mod tests {
                 "component {i}: {d1:e}, {d2:e}"
             );
         }
+    }
+
+    /// The journal's step-size rule, case by case (defaults: minimum 1e-8 s, maximum 1e9 s).
+    #[test]
+    fn the_next_journal_step_follows_the_rule() {
+        let p = Params::default();
+        let next = |h, err, after_rejection, last, proposed| {
+            next_journal_step(&p, h, err, after_rejection, last, proposed)
+        };
+        let h = 1e-4;
+        // 0.9 err^(-1/2): 1.8 at err = 0.25; at most 4, at least 0.2.
+        assert_eq!(next(h, 0.25, false, false, h), h * 1.8);
+        assert_eq!(next(h, 1e-6, false, false, h), h * 4.0);
+        assert_eq!(next(h, 100.0, false, false, h), h * 0.2);
+        // No growth right after a rejection; shrinking still follows the estimate.
+        assert_eq!(next(h, 1e-6, true, false, h), h);
+        assert_eq!(next(h, 4.0, true, false, h), h * 0.45);
+        // Within [min, max].
+        assert_eq!(
+            next(p.min_internal_step, 4.0, false, false, 1.0),
+            p.min_internal_step
+        );
+        assert_eq!(next(0.5e9, 1e-6, false, false, 0.5e9), p.max_internal_step);
+        // The last step cut short (h < proposed) keeps the proposal, or more ...
+        assert_eq!(next(0.25 * h, 1.0, false, true, h), h);
+        assert_eq!(next(0.5 * h, 1e-6, false, true, h), 2.0 * h);
+        // ... one stretched onto the target (h > proposed) takes its own estimate, as does a
+        // last step of exactly the proposal.
+        assert_eq!(next(1.005 * h, 1.0, false, true, h), 1.005 * h * 0.9);
+        assert_eq!(next(h, 1.0, false, true, h), h * 0.9);
     }
 
     /// At t = 1e13 s the resolution of t is 2^-9 s (1.95 ms): the internal step (5e-5 s) and the
