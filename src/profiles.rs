@@ -296,18 +296,21 @@ impl CellFields for ModelFields<'_> {
 /// contact heat at the speed of the last solve; with `model.thermal` off it is the supply
 /// temperature (as `max_temperature`).
 pub fn from_model(model: &Model, out: &mut Profiles) {
+    compute(model.grid(), &model_fields(model), out);
+}
+
+fn model_fields(model: &Model) -> ModelFields<'_> {
     let p = model.params();
     let st = model.state();
     let thermal = (p.thermal_on && !st.thermal.shell.is_empty()).then(|| {
         let mu_u = p.contact_mu * st.forces.omega * p.journal_radius();
         (&st.thermal, BoreInterface::new(p, model.grid()), mu_u)
     });
-    let f = ModelFields {
+    ModelFields {
         model,
         thermal,
         t_isothermal: p.oil_supply_temperature,
-    };
-    compute(model.grid(), &f, out);
+    }
 }
 
 /// Resamples the fields of `src` on `grid` into `out`.
@@ -528,6 +531,39 @@ mod tests {
         assert_eq!(names.len(), v.len());
         assert!(names.contains(&"profile.theta.temperature[12]"));
         assert!(names.contains(&"profile.z.fluid_pressure[16]"));
+    }
+
+    /// A source's two column criteria (bore temperature, total pressure p + p_c) are its
+    /// single fields' values: the model's own evaluation of both at once (one film evaluation
+    /// per cell) exactly, on a rubbing, warmed state with asperity contact and its heat in
+    /// some cells; and the default method's sum for a source without one.
+    #[test]
+    fn the_column_criteria_are_the_fields_values() {
+        let m = crate::model::test_support::spun_up(crate::params::Params::default(), 3);
+        let src = model_fields(&m);
+        let mut rubbing = 0;
+        for c in 0..m.grid().len() {
+            let pc = src.value(Field::ContactPressure, c);
+            let expect = (
+                src.value(Field::Temperature, c),
+                src.value(Field::FluidPressure, c) + pc,
+            );
+            assert_eq!(src.temperature_and_total_pressure(c), expect, "cell {c}");
+            rubbing += usize::from(pc > 0.0);
+        }
+        assert!(rubbing > 0 && src.thermal.is_some());
+        struct Fixed;
+        impl CellFields for Fixed {
+            fn value(&self, field: Field, _: usize) -> f64 {
+                match field {
+                    Field::Temperature => 350.0,
+                    Field::FluidPressure => 2e6,
+                    Field::ContactPressure => 3e6,
+                    _ => 0.0,
+                }
+            }
+        }
+        assert_eq!(Fixed.temperature_and_total_pressure(0), (350.0, 5e6));
     }
 
     /// Each variable reads its own slot (the FMU's profile outputs go through `get`): a
