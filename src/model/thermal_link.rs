@@ -460,6 +460,25 @@ mod tests {
         assert_eq!(*m.state(), end, "replayed from the restored state");
     }
 
+    /// Within a communication step longer than the thermal step the fixed-step scheme takes a
+    /// heat step each time a thermal step's worth of internal steps has passed (five of 2e-5 s,
+    /// whose sum may round a little below 1e-4 s: hence the 1e-9 tolerance), not only at the
+    /// communication point: 1 ms in one step takes the 10 heat steps of ten 1e-4 s steps.
+    #[test]
+    fn a_long_communication_step_takes_a_heat_step_every_thermal_step() {
+        let mut m = fixed_scheme(|_| {});
+        let rate = 1000.0 * std::f64::consts::PI / 30.0 / 0.1;
+        let inputs = crate::model::StepInputs {
+            speed: 0.0,
+            speed_rate: rate,
+            load: 1000.0,
+        };
+        m.step(1e-3, &inputs).unwrap();
+        let s = *m.total_stats();
+        assert_eq!((s.steps_accepted, s.thermal_steps), (50, 10), "{s:?}");
+        assert_eq!(m.state().thermal_pending, 0.0);
+    }
+
     /// A heat step whose eq. 28 iteration does not converge within the cap of passes fails
     /// with the reason (tolerance 1e-14, two passes), and the fixed-step scheme, its retries
     /// at a quarter of the step failing alike, gives up below the minimum step.
