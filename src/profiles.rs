@@ -302,7 +302,7 @@ pub fn from_model(model: &Model, out: &mut Profiles) {
 fn model_fields(model: &Model) -> ModelFields<'_> {
     let p = model.params();
     let st = model.state();
-    let thermal = (p.thermal_on && !st.thermal.shell.is_empty()).then(|| {
+    let thermal = p.thermal_on.then(|| {
         let mu_u = p.contact_mu * st.forces.omega * p.journal_radius();
         (&st.thermal, BoreInterface::new(p, model.grid()), mu_u)
     });
