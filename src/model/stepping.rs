@@ -982,6 +982,77 @@ mod tests {
         assert_eq!(next(h, 1.0, false, true, h), h * 0.9);
     }
 
+    /// The first `ms` ms of the start-up on 36 × 8 (rough, elastic, heat model off) in 1 ms
+    /// communication steps, the load–deformation iteration capped at `cap` passes after the
+    /// initial equilibrium (which needs more): the model, or the error with the model.
+    fn capped_startup(cap: usize, ms: usize) -> (Model, Result<(), ModelError>) {
+        let mut m = Model::new(Params {
+            n_theta: 36,
+            n_z: 8,
+            thermal_on: false,
+            ..Params::default()
+        })
+        .unwrap();
+        m.initialize(0.0, 1000.0).unwrap();
+        m.core.params.max_coupling_iterations = cap;
+        let rate = 1000.0 * std::f64::consts::PI / 30.0 / 0.1;
+        for k in 0..ms {
+            let inputs = StepInputs {
+                speed: rate * k as f64 * 1e-3,
+                speed_rate: rate,
+                load: 1000.0,
+            };
+            if let Err(e) = m.step(1e-3, &inputs) {
+                return (m, Err(e));
+            }
+        }
+        (m, Ok(()))
+    }
+
+    /// A journal step whose coupled solve fails is retried at a quarter of the step and the
+    /// run goes on: with the cap at 3 passes the first 10 ms of the start-up fail some
+    /// solves (measured: 30 failed steps, 139 accepted; none uncapped) and still end near the
+    /// uncapped run: the journal centres within 8 atol (each run is held to its tolerance, as
+    /// `the_squeeze_film_kink_costs_no_micro_steps` bounds at 4 atol from a run at tolerances
+    /// × 0.01, so two runs differ by at most twice that; measured 4.65 atol).
+    #[test]
+    fn a_failed_solve_is_retried_at_a_quarter_of_the_step() {
+        let (capped, r) = capped_startup(3, 10);
+        r.unwrap();
+        let (free, r) = capped_startup(100, 10);
+        r.unwrap();
+        let (s, s_free) = (capped.total_stats(), free.total_stats());
+        assert!(s.steps_failed > 0 && s_free.steps_failed == 0, "{s:?}");
+        let (a, b) = (capped.outputs(), free.outputs());
+        let d = (a.journal_x - b.journal_x).hypot(a.journal_y - b.journal_y);
+        assert!(d <= 8.0 * capped.params().atol, "{d:e} m");
+    }
+
+    /// A solve that fails at every step size (one pass: the load–deformation iteration needs
+    /// two to see its change) is retried at a quarter of the step down to the minimum step,
+    /// then the communication step fails with the solve's reason and the state is left as it
+    /// was: seven attempts, from the internal step 5e-5 s down to 1.2e-8 s, whose quarter,
+    /// 3e-9 s, is below the minimum step 1e-8 s.
+    #[test]
+    fn a_solve_that_always_fails_gives_up_below_the_minimum_step() {
+        let (m, r) = capped_startup(1, 1);
+        let e = r.unwrap_err();
+        assert!(
+            matches!(
+                e,
+                ModelError::NoConvergence {
+                    time: 0.0,
+                    failure: Failure::Coupling { .. }
+                }
+            ),
+            "{e}"
+        );
+        let s = m.step_stats();
+        assert_eq!((s.steps_failed, s.steps_accepted), (7, 0), "{s:?}");
+        let (fresh, _) = capped_startup(1, 0);
+        assert!(m.time() == 0.0 && *m.state() == *fresh.state());
+    }
+
     /// At t = 1e13 s the resolution of t is 2^-9 s (1.95 ms): the internal step (5e-5 s) and the
     /// heat step (1e-4 s) no longer advance it, while a communication step of 1 ms still ends
     /// at a later time (t + 1.95 ms). Each scheme refuses the step with the reason instead of
