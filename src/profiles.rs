@@ -471,6 +471,28 @@ mod tests {
         }
     }
 
+    /// A column criterion's ties go to the first column (θ smallest): a uniform temperature
+    /// (the isothermal model's) gives column 0, two equal pressure peaks the first of them.
+    #[test]
+    fn a_tie_of_the_column_criteria_takes_the_first_column() {
+        let g = grid(16, 4);
+        let src = Analytic {
+            grid: &g,
+            f: |field, th, _| {
+                let col = (th / (std::f64::consts::TAU / 16.0)).floor() as usize;
+                match field {
+                    Field::Temperature => 320.0,
+                    Field::FluidPressure if col == 3 || col == 9 => 1e6,
+                    _ => 0.0,
+                }
+            },
+        };
+        let mut out = Profiles::default();
+        compute(&g, &src, &mut out);
+        assert_eq!(out.theta_max_temperature, g.theta(0));
+        assert_eq!(out.theta_max_pressure, g.theta(3));
+    }
+
     /// A field linear in z is reproduced exactly between the outermost centres; the fluid
     /// pressure goes to 0 at the ends, the other fields are held at the end cells.
     #[test]
