@@ -388,9 +388,10 @@ fn snap(w: f64) -> f64 {
     }
 }
 
-/// Rows a = ⌊s⌋, b = a + 1 (clamped to n − 1) and weight s − a, for 0 ≤ s ≤ n − 1.
+/// Rows a = ⌊s⌋, b = a + 1 (clamped to n − 1) and weight s − a, for 0 ≤ s ≤ n − 1 (as every
+/// caller's s is).
 fn between(s: f64, n: usize) -> (usize, usize, f64) {
-    let a = (s.floor().max(0.0) as usize).min(n - 1);
+    let a = s.floor().max(0.0) as usize;
     let b = (a + 1).min(n - 1);
     (a, b, if b == a { 0.0 } else { snap(s - a as f64) })
 }
@@ -588,7 +589,34 @@ mod tests {
         assert_eq!(Fixed.temperature_and_total_pressure(0), (350.0, 5e6));
     }
 
-    /// Each variable reads its own slot (the FMU's profile outputs go through `get`): a
+    /// A profile CSV: the header is `time` and the variables' names in order, a record the
+    /// time and each variable's value, written so that they read back exactly.
+    #[test]
+    fn a_csv_record_reads_back_under_its_header() {
+        let mut pr = Profiles::default();
+        for (f, row) in pr.theta.iter_mut().enumerate() {
+            for (j, x) in row.iter_mut().enumerate() {
+                *x = (f as f64 + 1.0) / 3.0 + j as f64 * 1e-7;
+            }
+        }
+        pr.z[5][16] = -2.5e-7;
+        pr.theta_max_pressure = std::f64::consts::PI / 7.0;
+        let (h, r) = (csv_header(), csv_record(0.1, &pr));
+        let v = variables();
+        assert_eq!((h.len(), r.len()), (v.len() + 1, v.len() + 1));
+        assert_eq!((h[0].as_str(), r[0].parse::<f64>().unwrap()), ("time", 0.1));
+        for (i, var) in v.iter().enumerate() {
+            assert_eq!(h[i + 1], var.name);
+            assert_eq!(
+                r[i + 1].parse::<f64>().unwrap(),
+                pr.get(var.slot),
+                "{}",
+                var.name
+            );
+        }
+    }
+
+    /// Each variable reads its own slot    /// Each variable reads its own slot (the FMU's profile outputs go through `get`): a
     /// profile with a distinct value in every slot gives each variable the value its name
     /// says, the field and index parsed back from the name.
     #[test]
