@@ -291,10 +291,8 @@ fn ros2_attempt(
     if let (Err(_), Some(r)) = (&f2, predicted) {
         // The extrapolated start did not converge (the coupling is only piecewise smooth where
         // the contact or cavitation set changes): once more from the step start's deflection,
-        // δ_n = (δ_pred + r δ_prev)/(1 + r), as without the predictor.
-        for (d, &d_prev) in st.delta_e.iter_mut().zip(&st.delta_prev) {
-            *d = (*d + r * d_prev) / (1.0 + r);
-        }
+        // as without the predictor.
+        unpredict_deflection(st, r);
         f2 = ws
             .solver
             .evaluate(core, st, [y2[0], y2[1]], [y2[2], y2[3]], omega1);
@@ -326,6 +324,14 @@ fn predict_deflection(core: &Core, st: &mut State, h: f64) -> Option<f64> {
         *d += r * (*d - d_prev);
     }
     Some(r)
+}
+
+/// Undoes [`predict_deflection`]'s extrapolation of ratio `r`: the step start's deflection
+/// δ_n = (δ_pred + r δ_prev)/(1 + r) (to round-off).
+fn unpredict_deflection(st: &mut State, r: f64) {
+    for (d, &d_prev) in st.delta_e.iter_mut().zip(&st.delta_prev) {
+        *d = (*d + r * d_prev) / (1.0 + r);
+    }
 }
 
 /// Longest heat step whose fields' force rate the journal's steps take (longer heat steps
@@ -1051,6 +1057,46 @@ mod tests {
         assert_eq!((s.steps_failed, s.steps_accepted), (7, 0), "{s:?}");
         let (fresh, _) = capped_startup(1, 0);
         assert!(m.time() == 0.0 && *m.state() == *fresh.state());
+    }
+
+    /// The second stage's deflection predictor: δ + r (δ − δ_prev) with r = h/h_prev capped
+    /// at 4, nothing without the elastic model or a previous step; and its undoing (the retry
+    /// of a second stage whose extrapolated start did not converge) gives back the step
+    /// start's deflection to round-off (1e-15 of it).
+    #[test]
+    fn the_deflection_predictor_extrapolates_and_is_undone() {
+        let mut p = Params {
+            n_theta: 16,
+            n_z: 4,
+            ..Params::default()
+        };
+        let core = Model::new(p.clone()).unwrap().core;
+        let mut st = State::empty();
+        st.delta_e = (0..64).map(|c| 1e-7 * (1.0 + c as f64)).collect();
+        st.delta_prev = (0..64).map(|c| 1e-7 * (1.0 + c as f64) - 3e-9).collect();
+        let start = st.delta_e.clone();
+        assert_eq!(predict_deflection(&core, &mut st, 1e-5), None);
+        assert_eq!(st.delta_e, start, "no previous step");
+        st.h_prev = 2e-5;
+        for (h, r) in [(1e-5, 0.5), (1e-3, 4.0)] {
+            st.delta_e.clone_from(&start);
+            assert_eq!(predict_deflection(&core, &mut st, h), Some(r));
+            for c in 0..64 {
+                assert_eq!(st.delta_e[c], start[c] + r * (start[c] - st.delta_prev[c]));
+            }
+            unpredict_deflection(&mut st, r);
+            for c in 0..64 {
+                assert!(
+                    (st.delta_e[c] - start[c]).abs() <= 1e-15 * start[c],
+                    "cell {c}"
+                );
+            }
+        }
+        p.elastic_on = false;
+        let rigid = Model::new(p).unwrap().core;
+        st.delta_e.clone_from(&start);
+        assert_eq!(predict_deflection(&rigid, &mut st, 1e-5), None);
+        assert_eq!(st.delta_e, start, "rigid");
     }
 
     /// At t = 1e13 s the resolution of t is 2^-9 s (1.95 ms): the internal step (5e-5 s) and the
