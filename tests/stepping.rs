@@ -207,6 +207,20 @@ fn thermal_steps_follow_their_error_estimate() {
     assert!((a - f).abs() < 0.02, "{a} vs {f}");
 }
 
+/// A heat step whose error estimate exceeds 1 is redone, journal steps included, with a
+/// smaller step: the first 10 ms of the 36 x 8 start-up reject one (measured: 1, with 24
+/// accepted; the 5 ms of the pinned run none), and each communication point still ends with
+/// the heat advanced to it.
+#[test]
+fn a_heat_step_beyond_its_tolerance_is_redone() {
+    let mut m = Model::new(grid(36, 8)).unwrap();
+    m.initialize(0.0, LOAD).unwrap();
+    run_on(&mut m, 1e-2, 1e-3);
+    let s = *m.total_stats();
+    assert!(s.thermal_rejected >= 1, "{s:?}");
+    assert_eq!(m.state().thermal_pending, 0.0);
+}
+
 /// The fixed-step schemes remain: RK4 (at a step below its stability limit in the squeeze
 /// film) and the linearly implicit Euler at the internal step; one accepted step per internal
 /// step, and both agree with the error-controlled run on the contact force.
