@@ -553,6 +553,23 @@ fn next_journal_step(
     }
 }
 
+/// The heat step proposed after an accepted heat step of length `h` with scaled error
+/// estimate `err`: h·[`step_factor`], at most `solver.max_internal_step`. The `last` step of
+/// a communication step that was cut short of the `proposed` step keeps that proposal, or
+/// less if its own estimate asks for less: the small error of a short step says little about
+/// a longer one (the rate it leaves is that of a short step), and growing from it (up to 4x)
+/// made the next communication step's first heat step fail, every time, in a heat-up at 1 s
+/// communication steps. One stretched onto the communication point (at most 1 % longer)
+/// takes its own estimate.
+fn next_heat_step(p: &crate::params::Params, h: f64, err: f64, last: bool, proposed: f64) -> f64 {
+    let h_new = (h * step_factor(err)).min(p.max_internal_step);
+    if last && h < proposed {
+        h_new.min(proposed)
+    } else {
+        h_new
+    }
+}
+
 /// t is so large that the step h is below its resolution.
 fn resolution(t: f64, h: f64) -> ModelError {
     invalid(format!(
@@ -623,17 +640,7 @@ fn step_adaptive(
                 trial.f_fields = field_force_rate(core, ws, trial, backup, omega, stats)?;
                 stats.thermal_steps += 1;
                 if p.thermal_adaptive {
-                    let h_new = (h * step_factor(err)).min(p.max_internal_step);
-                    // A step cut short by the communication point keeps the proposal, or less
-                    // if its own estimate asks for less: the small error of a short step says
-                    // little about a longer one (the rate it leaves is that of a short step),
-                    // and growing from it (up to 4x) made the next communication step's first
-                    // heat step fail, every time, in a heat-up at 1 s communication steps.
-                    trial.h_heat_next = if last && h < proposed {
-                        h_new.min(proposed)
-                    } else {
-                        h_new
-                    };
+                    trial.h_heat_next = next_heat_step(p, h, err, last, proposed);
                 }
             }
             Ok(err) => {
@@ -1097,6 +1104,25 @@ mod tests {
         st.delta_e.clone_from(&start);
         assert_eq!(predict_deflection(&rigid, &mut st, 1e-5), None);
         assert_eq!(st.delta_e, start, "rigid");
+    }
+
+    /// The heat step's size rule, case by case (default maximum 1e9 s).
+    #[test]
+    fn the_next_heat_step_follows_the_rule() {
+        let p = Params::default();
+        let next = |h, err, last, proposed| next_heat_step(&p, h, err, last, proposed);
+        let h = 0.5;
+        assert_eq!(next(h, 0.25, false, h), h * 1.8);
+        assert_eq!(next(h, 1e-6, false, h), h * 4.0);
+        assert_eq!(next(h, 100.0, false, h), h * 0.2);
+        assert_eq!(next(0.5e9, 1e-6, false, 0.5e9), p.max_internal_step);
+        // Cut short: the proposal or less, never more.
+        assert_eq!(next(0.1 * h, 1e-6, true, h), 0.4 * h);
+        assert_eq!(next(0.5 * h, 1e-6, true, h), h);
+        // Stretched onto the communication point, or of exactly the proposal: its own
+        // estimate, growth included.
+        assert_eq!(next(1.005 * h, 1e-6, true, h), 1.005 * h * 4.0);
+        assert_eq!(next(h, 0.25, true, h), h * 1.8);
     }
 
     /// At t = 1e13 s the resolution of t is 2^-9 s (1.95 ms): the internal step (5e-5 s) and the
