@@ -221,6 +221,37 @@ fn a_heat_step_beyond_its_tolerance_is_redone() {
     assert_eq!(m.state().thermal_pending, 0.0);
 }
 
+/// A heat step that cannot meet its tolerance above the minimum step fails the communication
+/// step with the reason, the state as it was: at the smallest admissible thermal_atol (1e-9 K)
+/// and a minimum step of 1e-5 s the first heat step (1e-4 s) is rejected and shrunk by the
+/// rule's 0.2 twice, to 4e-6 s < 1e-5 s.
+#[test]
+fn a_heat_step_below_the_minimum_step_fails_with_the_reason() {
+    let p = Params {
+        thermal_atol: 1e-9,
+        internal_step: 1e-5,
+        min_internal_step: 1e-5,
+        ..grid(36, 8)
+    };
+    let mut m = Model::new(p).unwrap();
+    m.initialize(0.0, LOAD).unwrap();
+    let before = m.state().clone();
+    let inputs = StepInputs {
+        speed: 0.0,
+        speed_rate: omega_max() / 0.1,
+        load: LOAD,
+    };
+    let e = m.step(1e-3, &inputs).unwrap_err();
+    assert!(
+        e.to_string()
+            .contains("thermal step rejected at the minimum step"),
+        "{e}"
+    );
+    let s = m.step_stats();
+    assert!(s.thermal_rejected >= 2 && s.thermal_steps == 0, "{s:?}");
+    assert!(*m.state() == before);
+}
+
 /// The fixed-step schemes remain: RK4 (at a step below its stability limit in the squeeze
 /// film) and the linearly implicit Euler at the internal step; one accepted step per internal
 /// step, and both agree with the error-controlled run on the contact force.
