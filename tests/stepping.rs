@@ -248,7 +248,7 @@ fn a_heat_step_below_the_minimum_step_fails_with_the_reason() {
         "{e}"
     );
     let s = m.step_stats();
-    assert!(s.thermal_rejected >= 2 && s.thermal_steps == 0, "{s:?}");
+    assert!(s.thermal_rejected == 2 && s.thermal_steps == 0, "{s:?}");
     assert!(*m.state() == before);
 }
 
