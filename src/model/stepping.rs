@@ -995,14 +995,15 @@ mod tests {
         assert_eq!(next(h, 1.0, false, true, h), h * 0.9);
     }
 
-    /// The first `ms` ms of the start-up on 36 × 8 (rough, elastic, heat model off) in 1 ms
-    /// communication steps, the load–deformation iteration capped at `cap` passes after the
-    /// initial equilibrium (which needs more): the model, or the error with the model.
-    fn capped_startup(cap: usize, ms: usize) -> (Model, Result<(), ModelError>) {
+    /// The first `ms` ms of the start-up on 36 × 8 (rough, elastic, with or without the heat
+    /// model) in 1 ms communication steps, the load–deformation iteration capped at `cap`
+    /// passes after the initial equilibrium (which needs more): the model, or the error with
+    /// the model.
+    fn capped_startup(cap: usize, ms: usize, thermal_on: bool) -> (Model, Result<(), ModelError>) {
         let mut m = Model::new(Params {
             n_theta: 36,
             n_z: 8,
-            thermal_on: false,
+            thermal_on,
             ..Params::default()
         })
         .unwrap();
@@ -1030,9 +1031,9 @@ mod tests {
     /// × 0.01, so two runs differ by at most twice that; measured 4.65 atol).
     #[test]
     fn a_failed_solve_is_retried_at_a_quarter_of_the_step() {
-        let (capped, r) = capped_startup(3, 10);
+        let (capped, r) = capped_startup(3, 10, false);
         r.unwrap();
-        let (free, r) = capped_startup(100, 10);
+        let (free, r) = capped_startup(100, 10, false);
         r.unwrap();
         let (s, s_free) = (capped.total_stats(), free.total_stats());
         assert!(s.steps_failed > 0 && s_free.steps_failed == 0, "{s:?}");
@@ -1045,10 +1046,18 @@ mod tests {
     /// two to see its change) is retried at a quarter of the step down to the minimum step,
     /// then the communication step fails with the solve's reason and the state is left as it
     /// was: seven attempts, from the internal step 5e-5 s down to 1.2e-8 s, whose quarter,
-    /// 3e-9 s, is below the minimum step 1e-8 s.
+    /// 3e-9 s, is below the minimum step 1e-8 s. With the heat model the same: the journal's
+    /// giving up ends the communication step at once (a smaller heat step cannot help), no
+    /// heat step is retried.
     #[test]
     fn a_solve_that_always_fails_gives_up_below_the_minimum_step() {
-        let (m, r) = capped_startup(1, 1);
+        for thermal_on in [false, true] {
+            always_failing(thermal_on);
+        }
+    }
+
+    fn always_failing(thermal_on: bool) {
+        let (m, r) = capped_startup(1, 1, thermal_on);
         let e = r.unwrap_err();
         assert!(
             matches!(
@@ -1061,8 +1070,12 @@ mod tests {
             "{e}"
         );
         let s = m.step_stats();
-        assert_eq!((s.steps_failed, s.steps_accepted), (7, 0), "{s:?}");
-        let (fresh, _) = capped_startup(1, 0);
+        assert_eq!(
+            (s.steps_failed, s.steps_accepted, s.thermal_rejected),
+            (7, 0, 0),
+            "{s:?}"
+        );
+        let (fresh, _) = capped_startup(1, 0, thermal_on);
         assert!(m.time() == 0.0 && *m.state() == *fresh.state());
     }
 
