@@ -1138,6 +1138,39 @@ mod tests {
         assert_eq!(next(h, 0.25, true, h), h * 1.8);
     }
 
+    /// A step's own arguments are refused before anything moves: a step size that is not
+    /// positive and finite, and a speed ramp that goes below rest within the step (ω + ω̇ dt
+    /// < 0; a ramp to rest exactly is taken).
+    #[test]
+    fn a_step_refuses_its_bad_arguments() {
+        let mut m = Model::new(Params {
+            n_theta: 16,
+            n_z: 4,
+            elastic_on: false,
+            thermal_on: false,
+            ..Params::default()
+        })
+        .unwrap();
+        m.initialize_at_speed(0.0, 1000.0, 10.0).unwrap();
+        let before = m.state.clone();
+        let at = |speed: f64, speed_rate: f64| StepInputs {
+            speed,
+            speed_rate,
+            load: 1000.0,
+        };
+        for dt in [0.0, -1e-3, f64::NAN, f64::INFINITY] {
+            let e = m.step(dt, &at(10.0, 0.0)).unwrap_err();
+            assert!(
+                e.to_string().contains("must be positive and finite"),
+                "{dt}: {e}"
+            );
+        }
+        let e = m.step(1e-3, &at(10.0, -10.5e3)).unwrap_err();
+        assert!(e.to_string().contains("< 0 within the step"), "{e}");
+        assert!(m.state == before);
+        m.step(1e-3, &at(10.0, -10e3)).unwrap();
+    }
+
     /// At t = 1e13 s the resolution of t is 2^-9 s (1.95 ms): the internal step (5e-5 s) and the
     /// heat step (1e-4 s) no longer advance it, while a communication step of 1 ms still ends
     /// at a later time (t + 1.95 ms). Each scheme refuses the step with the reason instead of
