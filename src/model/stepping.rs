@@ -875,20 +875,24 @@ mod tests {
         }
     }
 
+    /// A small rigid, isothermal bearing (16 × 4) for the tests of the stepper's mechanics.
+    fn rigid_16x4() -> Params {
+        Params {
+            n_theta: 16,
+            n_z: 4,
+            elastic_on: false,
+            thermal_on: false,
+            ..Params::default()
+        }
+    }
+
     /// An internal step starts from the film forces of the last step's end when they are of
     /// the same speed (no coupled solve), and solves afresh when the speed differs or when the
     /// forces were never solved (no coupling pass: `State::empty`'s, at rest like a shaft
     /// standing still).
     #[test]
     fn a_step_reuses_the_last_forces_only_when_solved_at_its_speed() {
-        let mut m = Model::new(Params {
-            n_theta: 16,
-            n_z: 4,
-            elastic_on: false,
-            thermal_on: false,
-            ..Params::default()
-        })
-        .unwrap();
+        let mut m = Model::new(rigid_16x4()).unwrap();
         m.initialize(0.0, 1000.0).unwrap();
         let mut st = State::empty();
         st.copy_from(&m.state);
@@ -930,12 +934,8 @@ mod tests {
     #[test]
     fn the_linearly_implicit_step_takes_the_speed_ramps_force_rate() {
         let p = Params {
-            n_theta: 16,
-            n_z: 4,
-            elastic_on: false,
-            thermal_on: false,
             integrator: Integrator::LinearlyImplicit,
-            ..Params::default()
+            ..rigid_16x4()
         };
         let dt = p.internal_step;
         let step_under = |rate: f64| {
@@ -1143,14 +1143,7 @@ mod tests {
     /// < 0; a ramp to rest exactly is taken).
     #[test]
     fn a_step_refuses_its_bad_arguments() {
-        let mut m = Model::new(Params {
-            n_theta: 16,
-            n_z: 4,
-            elastic_on: false,
-            thermal_on: false,
-            ..Params::default()
-        })
-        .unwrap();
+        let mut m = Model::new(rigid_16x4()).unwrap();
         m.initialize_at_speed(0.0, 1000.0, 10.0).unwrap();
         let before = m.state.clone();
         let at = |speed: f64, speed_rate: f64| StepInputs {
@@ -1187,12 +1180,9 @@ mod tests {
             (Integrator::LinearlyImplicit, false),
         ] {
             let mut m = Model::new(Params {
-                n_theta: 16,
-                n_z: 4,
-                elastic_on: false,
                 thermal_on,
                 integrator,
-                ..Params::default()
+                ..rigid_16x4()
             })
             .unwrap();
             m.initialize(t0, 1000.0).unwrap();
