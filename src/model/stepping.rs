@@ -1079,6 +1079,75 @@ mod tests {
         assert!(m.time() == 0.0 && *m.state() == *fresh.state());
     }
 
+    /// One 1 ms communication step at 1000 rpm from its equilibrium, rigid on 36 × 8 with the
+    /// heat model, the temperature–viscosity iteration (eq. 28) held to `tol` within two
+    /// passes (the load–deformation cap is the same parameter, hence rigid) and the heat
+    /// step's error tolerance opened to 100 K (its maximum), so that no heat step is rejected
+    /// for its error: a rejected heat step is one whose own solves failed. The model, its
+    /// state before the step and the step's result.
+    fn heat_capped(tol: f64) -> (Model, State, Result<(), ModelError>) {
+        let mut m = Model::new(Params {
+            n_theta: 36,
+            n_z: 8,
+            elastic_on: false,
+            thermal_atol: 100.0,
+            max_coupling_iterations: 2,
+            ..Params::default()
+        })
+        .unwrap();
+        let omega = 1000.0 * std::f64::consts::PI / 30.0;
+        m.initialize_at_speed(0.0, 1000.0, omega).unwrap();
+        // Set past the parameter's checks (its range starts at 1e-14): at -1 every
+        // iteration fails.
+        m.core.params.thermal_tolerance = tol;
+        let inputs = StepInputs {
+            speed: omega,
+            speed_rate: 0.0,
+            load: 1000.0,
+        };
+        let before = m.state().clone();
+        let r = m.step(1e-3, &inputs);
+        (m, before, r)
+    }
+
+    /// A heat step whose eq. 28 iteration fails is redone at a quarter of the step: at a
+    /// relative tolerance of 1e-14 in two passes the heat steps fail until they are short
+    /// enough (and each accepted one proposes a longer one, which fails again: measured 133
+    /// heat steps redone, 135 taken), and the communication step ends.
+    #[test]
+    fn a_heat_step_whose_solves_fail_is_redone_at_a_quarter() {
+        let (m, _, r) = heat_capped(1e-14);
+        r.unwrap();
+        let s = m.step_stats();
+        assert!(s.thermal_rejected > 0 && s.thermal_steps > 0, "{s:?}");
+        assert_eq!(m.time(), 1e-3);
+    }
+
+    /// A heat step whose solves fail at every step size is redone at a quarter of the step
+    /// down to the minimum step, then the communication step fails with the reason at that
+    /// step's end and the state is left as it was: seven attempts, from the thermal step
+    /// 1e-4 s down to 2.4e-8 s, whose quarter is below the minimum step 1e-8 s.
+    #[test]
+    fn a_heat_step_that_always_fails_gives_up_below_the_minimum_step() {
+        let (m, before, r) = heat_capped(-1.0);
+        let e = r.unwrap_err();
+        let ModelError::NoConvergence {
+            time,
+            failure: Failure::ThermalCoupling { passes: 2, .. },
+        } = e
+        else {
+            panic!("{e}");
+        };
+        let h_last = 1e-4 * 0.25f64.powi(6);
+        assert!(
+            (time - h_last).abs() <= 1e-3 * h_last,
+            "failed at {time:e} s"
+        );
+        let s = m.step_stats();
+        assert_eq!((s.thermal_rejected, s.thermal_steps), (7, 0), "{s:?}");
+        assert!(m.time() == 0.0 && *m.state() == before);
+    }
+
     /// The second stage's deflection predictor: δ + r (δ − δ_prev) with r = h/h_prev capped
     /// at 4, nothing without the elastic model or a previous step; and its undoing (the retry
     /// of a second stage whose extrapolated start did not converge) gives back the step
