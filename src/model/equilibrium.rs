@@ -32,6 +32,12 @@ use crate::film::film_thickness;
 const EQ_TOL: f64 = 1e-7;
 const EQ_TOL_STALLED: f64 = 1e-6;
 
+/// The force residual [N] of the relative bound `rel` under `load` [N]: relative to the load,
+/// absolute (in N) below 1 N, where a relative bound would ask for round-off.
+fn residual_bound(rel: f64, load: f64) -> f64 {
+    rel * load.max(1.0)
+}
+
 /// Short-bearing (Ocvirk) eccentricity ratio and attitude angle [rad] under `load` [N].
 pub(crate) fn short_bearing_start(core: &Core, eta: f64, load: f64, omega: f64) -> (f64, f64) {
     let p = &core.params;
@@ -280,7 +286,7 @@ pub(crate) fn equilibrium(
         Some(pos) => pos,
         None => closed_form_start(core, solver, st, load, omega),
     };
-    let tol = EQ_TOL * load.max(1.0);
+    let tol = residual_bound(EQ_TOL, load);
     let norm = |r: [f64; 2]| (r[0] * r[0] + r[1] * r[1]).sqrt();
     if !core.params.elastic_on {
         let entry_p = st.p.clone();
@@ -320,7 +326,7 @@ pub(crate) fn equilibrium(
         r = rt;
     }
     let rn = norm(r);
-    if rn <= EQ_TOL_STALLED * load.max(1.0) {
+    if rn <= residual_bound(EQ_TOL_STALLED, load) {
         // The last solve may be a rejected trial: solve the accepted point again.
         let f = solver.evaluate(core, st, pos, [0.0; 2], omega)?;
         return Ok((pos, f));
@@ -477,6 +483,15 @@ mod tests {
             }
             other => panic!("{:?}", other.map(|(p, _)| p)),
         }
+    }
+
+    /// The residual bounds: of the load, and in newtons below 1 N.
+    #[test]
+    fn the_residual_bound_is_relative_to_the_load_above_1_n() {
+        assert_eq!(super::residual_bound(1e-6, 1000.0), 1e-6 * 1000.0);
+        assert_eq!(super::residual_bound(1e-7, 5e4), 1e-7 * 5e4);
+        assert_eq!(super::residual_bound(1e-6, 0.25), 1e-6);
+        assert_eq!(super::residual_bound(1e-6, 0.0), 1e-6);
     }
 
     /// Under a load the asperities cannot carry within 1.5 C (10 MN at rest), the rigid
