@@ -28,9 +28,24 @@ use crate::film::film_thickness;
 
 /// Relative force residual of a converged equilibrium (of the load; 1e-7 moves the journal by
 /// ~1e-7·W/|K|, about 1e-7 of the clearance at the Table 5 point), and the looser bound accepted
-/// when the Newton iteration stalls on round-off or on the coupling tolerance.
+/// when the Newton iteration stalls on round-off or on the coupling tolerance (with the elastic
+/// shell: the eq. 27 tolerance if that is looser, see [`stalled_bound`]).
 const EQ_TOL: f64 = 1e-7;
 const EQ_TOL_STALLED: f64 = 1e-6;
+
+/// The relative force residual accepted from a stalled Newton iteration: 1e-6, or with the
+/// elastic shell the eq. 27 tolerance if that is looser — the load–deformation iteration ends
+/// at a relative pressure change of `solver.elastic_tolerance`, which leaves the film force
+/// uncertain by about that fraction of the load, so no Newton step can do better (measured on
+/// 36 × 8 at 10 kN and 1000 rpm: stalls at 1.4e-6 of the load with the tolerance at 1e-5).
+fn stalled_bound(core: &Core) -> f64 {
+    let p = &core.params;
+    if p.elastic_on {
+        EQ_TOL_STALLED.max(p.elastic_tolerance)
+    } else {
+        EQ_TOL_STALLED
+    }
+}
 
 /// The force residual [N] of the relative bound `rel` under `load` [N]: relative to the load,
 /// absolute (in N) below 1 N, where a relative bound would ask for round-off.
@@ -326,7 +341,7 @@ pub(crate) fn equilibrium(
         r = rt;
     }
     let rn = norm(r);
-    if rn <= residual_bound(EQ_TOL_STALLED, load) {
+    if rn <= residual_bound(stalled_bound(core), load) {
         // The last solve may be a rejected trial: solve the accepted point again.
         let f = solver.evaluate(core, st, pos, [0.0; 2], omega)?;
         return Ok((pos, f));
@@ -492,6 +507,31 @@ mod tests {
         assert_eq!(super::residual_bound(1e-7, 5e4), 1e-7 * 5e4);
         assert_eq!(super::residual_bound(1e-6, 0.25), 1e-6);
         assert_eq!(super::residual_bound(1e-6, 0.0), 1e-6);
+    }
+
+    /// A stalled iteration is accepted within the coupling's own tolerance: on 36 × 8 at 10 kN
+    /// and 1000 rpm with the eq. 27 tolerance at 1e-5 the Newton iteration stalls at about
+    /// 1.4e-6 of the load (measured 1.36e-6), above the 1e-6 of a rigid stall, and the point is
+    /// taken, its residual within 1e-5 of the load; at the default tolerance (1e-6) the same
+    /// point converges below 1e-7 of the load.
+    #[test]
+    fn a_loose_coupling_tolerance_takes_its_stalled_point() {
+        for (tol, bound) in [(1e-5, 1e-5), (1e-6, super::EQ_TOL)] {
+            let mut m = Model::new(Params {
+                n_theta: 36,
+                n_z: 8,
+                thermal_on: false,
+                elastic_tolerance: tol,
+                ..Params::default()
+            })
+            .unwrap();
+            let load = 1e4;
+            m.initialize_at_speed(0.0, load, 104.7).unwrap();
+            let r = super::total_force(&m.core, &m.state.forces, load);
+            let rn = r[0].hypot(r[1]);
+            eprintln!("tolerance {tol:e}: residual {:e} of the load", rn / load);
+            assert!(rn <= bound * load, "tolerance {tol:e}: residual {rn:e} N");
+        }
     }
 
     /// Under a load the asperities cannot carry within 1.5 C (10 MN at rest), the rigid
