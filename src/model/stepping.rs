@@ -1207,6 +1207,29 @@ mod tests {
         assert_eq!(next(h, 0.25, true, h), h * 1.8);
     }
 
+    /// The fixed-step scheme integrates a communication step to its end, however short its
+    /// last sub-step: two internal steps of 5e-5 s and a sliver of 5e-9 s are three sub-steps
+    /// (the loop ends within 1e-12 of the communication step, plus 1e-15 s, of its end, not
+    /// within 1e-12 s divided by it).
+    #[test]
+    fn the_fixed_step_scheme_takes_the_last_sliver() {
+        let mut m = Model::new(Params {
+            integrator: Integrator::LinearlyImplicit,
+            ..rigid_16x4()
+        })
+        .unwrap();
+        m.initialize(0.0, 1000.0).unwrap();
+        let inputs = StepInputs {
+            speed: 10.0,
+            speed_rate: 0.0,
+            load: 1000.0,
+        };
+        m.step(1e-4 + 5e-9, &inputs).unwrap();
+        let s = m.step_stats();
+        assert_eq!(s.steps_accepted, 3, "{s:?}");
+        assert_eq!(m.time(), 1e-4 + 5e-9);
+    }
+
     /// A step's own arguments are refused before anything moves: a step size that is not
     /// positive and finite, and a speed ramp that goes below rest within the step (ω + ω̇ dt
     /// < 0; a ramp to rest exactly is taken).

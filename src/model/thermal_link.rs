@@ -479,6 +479,24 @@ mod tests {
         assert_eq!(m.state().thermal_pending, 0.0);
     }
 
+    /// A communication step shorter than the thermal step ends with a heat step (the field
+    /// is advanced at the end of every communication step): 4e-5 s, two internal steps of
+    /// 2e-5 s, take one heat step and leave nothing pending.
+    #[test]
+    fn a_short_communication_step_ends_with_a_heat_step() {
+        let mut m = fixed_scheme(|_| {});
+        let rate = 1000.0 * std::f64::consts::PI / 30.0 / 0.1;
+        let inputs = crate::model::StepInputs {
+            speed: 0.0,
+            speed_rate: rate,
+            load: 1000.0,
+        };
+        m.step(4e-5, &inputs).unwrap();
+        let s = *m.total_stats();
+        assert_eq!((s.steps_accepted, s.thermal_steps), (2, 1), "{s:?}");
+        assert_eq!(m.state().thermal_pending, 0.0);
+    }
+
     /// A heat step whose eq. 28 iteration does not converge within the cap of passes fails
     /// with the reason (tolerance 1e-14, two passes), and the fixed-step scheme, its retries
     /// at a quarter of the step failing alike, gives up below the minimum step.
