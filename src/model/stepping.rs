@@ -170,6 +170,16 @@ fn rhs(core: &Core, y: &Y, f: &FilmForces, load: f64) -> Y {
     [y[2], y[3], tf[0] / m, tf[1] / m]
 }
 
+/// The fixed-step scheme's sub-step after an accepted one: a step cut by failures doubles back
+/// towards the internal step `h_internal`, never beyond it.
+fn regrown_step(h: f64, h_internal: f64) -> f64 {
+    if h < h_internal {
+        (h * 2.0).min(h_internal)
+    } else {
+        h
+    }
+}
+
 /// One fixed internal step of length dt from st (in place): journal motion, then heat.
 fn advance_fixed(
     core: &Core,
@@ -774,9 +784,7 @@ impl Model {
                 Ok(()) => {
                     super::limits::check_state(p, backup, trial)?;
                     stats.steps_accepted += 1;
-                    if h_int < p.internal_step {
-                        h_int = (h_int * 2.0).min(p.internal_step);
-                    }
+                    h_int = regrown_step(h_int, p.internal_step);
                 }
                 Err(e) => {
                     trial.copy_from(backup);
@@ -1207,6 +1215,16 @@ mod tests {
         assert_eq!(next(h, 0.25, true, h), h * 1.8);
     }
 
+    /// The fixed-step scheme's sub-step after a failure doubles back to the internal step.
+    #[test]
+    fn a_cut_fixed_step_doubles_back_to_the_internal_step() {
+        let h = 5e-5;
+        assert_eq!(regrown_step(0.25 * h, h), 0.5 * h);
+        assert_eq!(regrown_step(0.5 * h, h), h);
+        assert_eq!(regrown_step(0.8 * h, h), h);
+        assert_eq!(regrown_step(h, h), h);
+    }
+
     /// The fixed-step scheme integrates a communication step to its end, however short its
     /// last sub-step: two internal steps of 5e-5 s and a sliver of 5e-9 s are three sub-steps
     /// (the loop ends within 1e-12 of the communication step, plus 1e-15 s, of its end, not
@@ -1254,6 +1272,9 @@ mod tests {
         assert!(e.to_string().contains("< 0 within the step"), "{e}");
         assert!(m.state == before);
         m.step(1e-3, &at(10.0, -10e3)).unwrap();
+        // Round-off below rest is taken (within 1e-12 of the speed, at least 1e-12 rad/s): an
+        // end speed of −5e-12 rad/s from 10 rad/s.
+        m.step(1e-3, &at(10.0, -(10.0 + 5e-12) / 1e-3)).unwrap();
     }
 
     /// At t = 1e13 s the resolution of t is 2^-9 s (1.95 ms): the internal step (5e-5 s) and the
