@@ -1008,10 +1008,21 @@ mod tests {
     /// passes after the initial equilibrium (which needs more): the model, or the error with
     /// the model.
     fn capped_startup(cap: usize, ms: usize, thermal_on: bool) -> (Model, Result<(), ModelError>) {
+        capped_startup_by(Integrator::Ros2, cap, ms, thermal_on)
+    }
+
+    /// [`capped_startup`] by the given journal integrator.
+    fn capped_startup_by(
+        integrator: Integrator,
+        cap: usize,
+        ms: usize,
+        thermal_on: bool,
+    ) -> (Model, Result<(), ModelError>) {
         let mut m = Model::new(Params {
             n_theta: 36,
             n_z: 8,
             thermal_on,
+            integrator,
             ..Params::default()
         })
         .unwrap();
@@ -1056,16 +1067,19 @@ mod tests {
     /// was: seven attempts, from the internal step 5e-5 s down to 1.2e-8 s, whose quarter,
     /// 3e-9 s, is below the minimum step 1e-8 s. With the heat model the same: the journal's
     /// giving up ends the communication step at once (a smaller heat step cannot help), no
-    /// heat step is retried.
+    /// heat step is retried. The fixed-step scheme (linearly implicit Euler, whose internal
+    /// step is the same 5e-5 s) likewise.
     #[test]
     fn a_solve_that_always_fails_gives_up_below_the_minimum_step() {
-        for thermal_on in [false, true] {
-            always_failing(thermal_on);
+        for integrator in [Integrator::Ros2, Integrator::LinearlyImplicit] {
+            for thermal_on in [false, true] {
+                always_failing(integrator, thermal_on);
+            }
         }
     }
 
-    fn always_failing(thermal_on: bool) {
-        let (m, r) = capped_startup(1, 1, thermal_on);
+    fn always_failing(integrator: Integrator, thermal_on: bool) {
+        let (m, r) = capped_startup_by(integrator, 1, 1, thermal_on);
         let e = r.unwrap_err();
         assert!(
             matches!(
@@ -1083,7 +1097,7 @@ mod tests {
             (7, 0, 0),
             "{s:?}"
         );
-        let (fresh, _) = capped_startup(1, 0, thermal_on);
+        let (fresh, _) = capped_startup_by(integrator, 1, 0, thermal_on);
         assert!(m.time() == 0.0 && *m.state() == *fresh.state());
     }
 
