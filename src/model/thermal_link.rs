@@ -460,12 +460,8 @@ mod tests {
         assert_eq!(*m.state(), end, "replayed from the restored state");
     }
 
-    /// Within a communication step longer than the thermal step the fixed-step scheme takes a
-    /// heat step each time a thermal step's worth of internal steps has passed (five of 2e-5 s,
-    /// whose sum may round a little below 1e-4 s: hence the 1e-9 tolerance), not only at the
-    /// communication point: 1 ms in one step takes the 10 heat steps of ten 1e-4 s steps.
-    #[test]
-    fn a_long_communication_step_takes_a_heat_step_every_thermal_step() {
+    /// [`fixed_scheme`] after one communication step of `dt` [s] of the start-up's ramp.
+    fn one_step_from_rest(dt: f64) -> Model {
         let mut m = fixed_scheme(|_| {});
         let rate = 1000.0 * std::f64::consts::PI / 30.0 / 0.1;
         let inputs = crate::model::StepInputs {
@@ -473,7 +469,17 @@ mod tests {
             speed_rate: rate,
             load: 1000.0,
         };
-        m.step(1e-3, &inputs).unwrap();
+        m.step(dt, &inputs).unwrap();
+        m
+    }
+
+    /// Within a communication step longer than the thermal step the fixed-step scheme takes a
+    /// heat step each time a thermal step's worth of internal steps has passed (five of 2e-5 s,
+    /// whose sum may round a little below 1e-4 s: hence the 1e-9 tolerance), not only at the
+    /// communication point: 1 ms in one step takes the 10 heat steps of ten 1e-4 s steps.
+    #[test]
+    fn a_long_communication_step_takes_a_heat_step_every_thermal_step() {
+        let m = one_step_from_rest(1e-3);
         let s = *m.total_stats();
         assert_eq!((s.steps_accepted, s.thermal_steps), (50, 10), "{s:?}");
         assert_eq!(m.state().thermal_pending, 0.0);
@@ -484,14 +490,7 @@ mod tests {
     /// 2e-5 s, take one heat step and leave nothing pending.
     #[test]
     fn a_short_communication_step_ends_with_a_heat_step() {
-        let mut m = fixed_scheme(|_| {});
-        let rate = 1000.0 * std::f64::consts::PI / 30.0 / 0.1;
-        let inputs = crate::model::StepInputs {
-            speed: 0.0,
-            speed_rate: rate,
-            load: 1000.0,
-        };
-        m.step(4e-5, &inputs).unwrap();
+        let m = one_step_from_rest(4e-5);
         let s = *m.total_stats();
         assert_eq!((s.steps_accepted, s.thermal_steps), (2, 1), "{s:?}");
         assert_eq!(m.state().thermal_pending, 0.0);
