@@ -1160,11 +1160,8 @@ mod tests {
         else {
             panic!("{e}");
         };
-        let h_last = 1e-4 * 0.25f64.powi(6);
-        assert!(
-            (time - h_last).abs() <= 1e-3 * h_last,
-            "failed at {time:e} s"
-        );
+        // The thermal step 1e-4 s quartered six times (exact in binary), from t = 0.
+        assert_eq!(time, 1e-4 * 0.25f64.powi(6), "failed at {time:e} s");
         let s = m.step_stats();
         assert_eq!((s.thermal_rejected, s.thermal_steps), (7, 0), "{s:?}");
         assert!(m.time() == 0.0 && *m.state() == before);
