@@ -1,6 +1,8 @@
 //! One complementarity Reynolds solve of the Table 5 bearing (smooth film coefficients of the
 //! rough model at the default roughness) at three grids and two eccentricities, cold and
-//! warm-started, against one numeric Cholesky factorisation of the same system.
+//! warm-started, against one numeric Cholesky factorisation of the same system; that unit of
+//! cost and one back-substitution in band form (the cavitated columns cut the periodic
+//! coupling, the default) and by the general sparse Cholesky (`use_band = false`).
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use journal_bearing::grid::Grid;
 use journal_bearing::params::Params;
@@ -70,14 +72,33 @@ fn bench(c: &mut Criterion) {
             println!("{id}: cold start {it}, warm start {it_warm} active-set iterations");
             let mut exact = vec![0.0; n];
             s.solve(&f, u, &mut exact, &mut rhs).unwrap();
-            group.bench_function(BenchmarkId::new("one_factorisation", &id), |b| {
-                b.iter(|| {
-                    // Started from its own solution the solve is one assembly, one numeric
-                    // factorisation, one solve and one residual: the unit of cost.
-                    p.copy_from_slice(&exact);
-                    black_box(s.solve(&f, u, &mut p, &mut rhs).unwrap().iterations)
-                })
-            });
+            for (form, band) in [("band", true), ("sparse", false)] {
+                s.use_band = band;
+                group.bench_function(
+                    BenchmarkId::new(format!("one_factorisation_{form}"), &id),
+                    |b| {
+                        b.iter(|| {
+                            // Started from its own solution the solve is one assembly, one numeric
+                            // factorisation, one solve and one residual: the unit of cost.
+                            p.copy_from_slice(&exact);
+                            black_box(s.solve(&f, u, &mut p, &mut rhs).unwrap().iterations)
+                        })
+                    },
+                );
+                p.copy_from_slice(&exact);
+                s.solve(&f, u, &mut p, &mut rhs).unwrap();
+                group.bench_function(
+                    BenchmarkId::new(format!("back_substitution_{form}"), &id),
+                    |b| {
+                        b.iter(|| {
+                            rhs.iter_mut().for_each(|v| *v = 1.0);
+                            s.solve_perturbation(&mut rhs);
+                            black_box(rhs[0])
+                        })
+                    },
+                );
+            }
+            s.use_band = true;
         }
     }
     group.finish();

@@ -178,6 +178,168 @@ impl SpdSolver {
     }
 }
 
+/// Cholesky factorisation L Lᵀ of a symmetric positive definite band matrix of half-bandwidth
+/// b in dense band storage, allocation-free after construction: the Reynolds matrix in an
+/// ordering that runs along z within a circumferential column and from column to column, where
+/// a cell couples only to cells at most b = n_z rows away (used by
+/// [`crate::reynolds::ReynoldsSolver`] when a column is cut, see there).
+///
+/// Column c stores L[c..=c+b, c] (right-looking: each finished column updates the b columns
+/// after it, contiguous multiply–adds). Rows marked as identity rows (a 1 on the diagonal and
+/// no coupling: the cavitated and held cells of the Reynolds complementarity problem) stay
+/// unit columns of L and are skipped by the factorisation and the solves, as are the updates by
+/// zero entries, so the cost is about (free rows) · b²/2 multiply–adds instead of n · b²/2.
+pub struct BandCholesky {
+    n: usize,
+    b: usize,
+    /// Column c's entries at rows c..=c+b at c·(b+1) + (r − c): the lower triangle of A before
+    /// [`BandCholesky::factorize`], L after it.
+    band: Vec<f64>,
+    /// Unit rows and columns (no coupling), and 1/L[c, c] (the solves multiply).
+    identity: Vec<bool>,
+    inv_diag: Vec<f64>,
+    factored: bool,
+}
+
+impl BandCholesky {
+    /// Storage for n rows of half-bandwidth b, all zero.
+    pub fn new(n: usize, b: usize) -> BandCholesky {
+        BandCholesky {
+            n,
+            b,
+            band: vec![0.0; n * (b + 1)],
+            identity: vec![false; n],
+            inv_diag: vec![1.0; n],
+            factored: false,
+        }
+    }
+
+    /// Dimension of the system.
+    pub fn n(&self) -> usize {
+        self.n
+    }
+
+    /// All entries zero and no identity rows: ready for a new matrix.
+    pub fn clear(&mut self) {
+        self.band.iter_mut().for_each(|v| *v = 0.0);
+        self.identity.iter_mut().for_each(|v| *v = false);
+        self.factored = false;
+    }
+
+    /// A[r, c] = v for c ≤ r ≤ c + b (the lower triangle; A[c, r] is the same entry).
+    #[inline]
+    pub fn set(&mut self, r: usize, c: usize, v: f64) {
+        assert!(
+            c <= r && r - c <= self.b && r < self.n,
+            "({r}, {c}) outside the band"
+        );
+        self.band[c * (self.b + 1) + r - c] = v;
+    }
+
+    /// Row and column r are those of the identity (a decoupled unit row): no entry of row or
+    /// column r other than the diagonal may be set.
+    pub fn set_identity(&mut self, r: usize) {
+        self.identity[r] = true;
+    }
+
+    /// Factorises the matrix set since [`BandCholesky::clear`] in place (no allocation).
+    pub fn factorize(&mut self) -> Result<(), SolveError> {
+        self.factored = false;
+        let (n, b, w) = (self.n, self.b, self.b + 1);
+        for c in 0..n {
+            let col = c * w;
+            if self.identity[c] {
+                debug_assert!(
+                    self.band[col + 1..col + w].iter().all(|&v| v == 0.0),
+                    "coupling of identity row {c}"
+                );
+                self.band[col] = 1.0;
+                self.inv_diag[c] = 1.0;
+                continue;
+            }
+            let d = self.band[col];
+            if !(d > 0.0 && d.is_finite()) {
+                return Err(SolveError::NotPositiveDefinite);
+            }
+            let l = d.sqrt();
+            self.band[col] = l;
+            self.inv_diag[c] = 1.0 / l;
+            let m = b.min(n - 1 - c);
+            for v in &mut self.band[col + 1..=col + m] {
+                *v /= l;
+            }
+            // A[j.., j] −= L[j, c] L[j.., c] for the rows j = c+1..=c+m below.
+            let (done, rest) = self.band.split_at_mut(col + w);
+            let lc = &done[col..];
+            for t in 1..=m {
+                let ljc = lc[t];
+                if ljc == 0.0 {
+                    continue;
+                }
+                let jcol = (t - 1) * w;
+                for (a, l) in rest[jcol..=jcol + m - t].iter_mut().zip(&lc[t..=m]) {
+                    *a -= ljc * l;
+                }
+            }
+        }
+        self.factored = true;
+        Ok(())
+    }
+
+    /// Solves A x = y in place (y → x) with the last factorisation (no allocation).
+    pub fn solve_in_place(&self, x: &mut [f64]) {
+        assert!(
+            self.factored,
+            "BandCholesky::solve_in_place before a successful factorize"
+        );
+        let (n, b, w) = (self.n, self.b, self.b + 1);
+        assert_eq!(x.len(), n);
+        for c in 0..n {
+            if self.identity[c] {
+                continue;
+            }
+            let col = c * w;
+            let m = b.min(n - 1 - c);
+            let xc = x[c] * self.inv_diag[c];
+            x[c] = xc;
+            for (xr, l) in x[c + 1..=c + m]
+                .iter_mut()
+                .zip(&self.band[col + 1..=col + m])
+            {
+                *xr -= l * xc;
+            }
+        }
+        for c in (0..n).rev() {
+            if self.identity[c] {
+                continue;
+            }
+            let col = c * w;
+            let m = b.min(n - 1 - c);
+            let s = band_dot(&self.band[col + 1..=col + m], &x[c + 1..=c + m]);
+            x[c] = (x[c] - s) * self.inv_diag[c];
+        }
+    }
+}
+
+/// Σ aᵢ bᵢ with four partial sums (the band's inner products; independent sums let the
+/// compiler pipeline and vectorise them).
+#[inline]
+fn band_dot(a: &[f64], b: &[f64]) -> f64 {
+    let mut s = [0.0f64; 4];
+    let (a4, b4) = (a.chunks_exact(4), b.chunks_exact(4));
+    let (ra, rb) = (a4.remainder(), b4.remainder());
+    for (x, y) in a4.zip(b4) {
+        for j in 0..4 {
+            s[j] += x[j] * y[j];
+        }
+    }
+    let mut t = (s[0] + s[1]) + (s[2] + s[3]);
+    for (x, y) in ra.iter().zip(rb) {
+        t += x * y;
+    }
+    t
+}
+
 /// Restarted GMRES(m) (Saad & Schultz 1986) for a matrix-free operator, right-preconditioned,
 /// in storage allocated once: the Krylov solver of the coupled pressure–deformation
 /// sensitivities, whose operator (a Reynolds back-substitution and an FFT deflection) needs
@@ -464,6 +626,76 @@ fn norm(a: &[f64]) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The band factorisation against the matrix it factorises: a diagonally dominant band
+    /// matrix (n = 23, b = 4, zeros and non-zeros inside the band, so the fill matters) with
+    /// identity rows at the start, inside and at the end; x is recovered from A x to 1e-13
+    /// (round-off of a well-conditioned system of this size); the identity rows return their
+    /// right-hand side unchanged. A zero or negative pivot and a NaN are refused.
+    #[test]
+    fn band_cholesky_solves_with_identity_rows_and_refuses_indefinite_matrices() {
+        let (n, b) = (23, 4);
+        let ident = [0usize, 9, 22];
+        let mut a = vec![vec![0.0; n]; n];
+        for r in 0..n {
+            for c in r.saturating_sub(b)..r {
+                if !ident.contains(&r) && !ident.contains(&c) {
+                    let v = ((r * 7 + c * 3) % 5) as f64 * 0.1 - 0.2;
+                    a[r][c] = v;
+                    a[c][r] = v;
+                }
+            }
+        }
+        for r in 0..n {
+            a[r][r] = if ident.contains(&r) {
+                1.0
+            } else {
+                1.0 + a[r].iter().map(|v| v.abs()).sum::<f64>()
+            };
+        }
+        let mut bc = BandCholesky::new(n, b);
+        assert_eq!(bc.n(), n);
+        for round in 0..2 {
+            // The second round re-uses the storage of the first (clear, then set anew).
+            bc.clear();
+            for r in 0..n {
+                if ident.contains(&r) {
+                    bc.set_identity(r);
+                    continue;
+                }
+                for c in r.saturating_sub(b)..=r {
+                    bc.set(r, c, a[r][c]);
+                }
+            }
+            bc.factorize().unwrap();
+            let x: Vec<f64> = (0..n)
+                .map(|i| (i as f64 * 0.7 + round as f64).cos())
+                .collect();
+            let mut y: Vec<f64> = (0..n)
+                .map(|r| (0..n).map(|c| a[r][c] * x[c]).sum())
+                .collect();
+            let y0 = y.clone();
+            bc.solve_in_place(&mut y);
+            for i in 0..n {
+                assert!((y[i] - x[i]).abs() < 1e-13, "row {i}: {} vs {}", y[i], x[i]);
+            }
+            for &r in &ident {
+                assert_eq!(y[r], y0[r], "identity row {r}");
+            }
+        }
+        for bad in [0.0, -1.0, f64::NAN] {
+            bc.clear();
+            bc.set(0, 0, 4.0);
+            bc.set(1, 0, 1.0);
+            // Pivot of row 1: bad − 1/4 (≤ 0 for 0 and −1).
+            bc.set(1, 1, bad + 0.25);
+            assert_eq!(
+                bc.factorize(),
+                Err(SolveError::NotPositiveDefinite),
+                "{bad}"
+            );
+        }
+    }
 
     #[test]
     fn tridiagonal_solve_matches_product() {

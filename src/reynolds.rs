@@ -29,7 +29,7 @@
 #![forbid(unsafe_code)]
 
 use crate::grid::Grid;
-use crate::linsolve::{SolveError, SpdSolver};
+use crate::linsolve::{BandCholesky, SolveError, SpdSolver};
 use crate::roughness::Surfaces;
 
 /// Per-cell film coefficients of one solve.
@@ -299,8 +299,21 @@ pub struct ReynoldsSolver {
     lin_nc: Vec<f64>,
     lin_nn: Vec<f64>,
     lin_d: Vec<f64>,
-    /// Numeric factorisations and back-substitutions since construction (statistics).
+    /// The band factorisation of the Reynolds matrix in the ordering that starts after a cut
+    /// column (see [`ReynoldsSolver::factor_and_solve`]), the ordering (row → cell, cell →
+    /// row), its scratch vector, and whether the last factorisation is the band one.
+    band: BandCholesky,
+    band_cell: Vec<usize>,
+    band_row: Vec<usize>,
+    band_x: Vec<f64>,
+    band_factored: bool,
+    /// Whether a matrix with a cut column is factorised in band form (the default) or, like
+    /// one without, by the sparse Cholesky (off only to compare the two in tests).
+    pub use_band: bool,
+    /// Numeric factorisations (all, and those in band form) and back-substitutions since
+    /// construction (statistics).
     factorizations: u64,
+    band_factorizations: u64,
     back_substitutions: u64,
     /// Complementarity solves since construction (statistics only).
     solves: u64,
@@ -412,7 +425,14 @@ impl ReynoldsSolver {
             lin_nc: vec![0.0; n],
             lin_nn: vec![0.0; n],
             lin_d: vec![0.0; n],
+            band: BandCholesky::new(n, grid.n_z),
+            band_cell: vec![0; n],
+            band_row: vec![0; n],
+            band_x: vec![0.0; n],
+            band_factored: false,
+            use_band: true,
             factorizations: 0,
+            band_factorizations: 0,
             back_substitutions: 0,
             solves: 0,
             solver,
@@ -442,6 +462,12 @@ impl ReynoldsSolver {
     /// Numeric factorisations since construction (one per active-set iteration).
     pub fn factorizations(&self) -> u64 {
         self.factorizations
+    }
+
+    /// Of those, the factorisations in band form (a cut column, see
+    /// [`ReynoldsSolver::factor_and_solve`]).
+    pub fn band_factorizations(&self) -> u64 {
+        self.band_factorizations
     }
 
     /// Back-substitutions since construction (one per active-set iteration and one per
@@ -875,16 +901,96 @@ impl ReynoldsSolver {
         for c in 0..n {
             self.scale[c] = 1.0 / self.solver.values[self.pos_diag[c]].sqrt();
         }
-        self.solver.scale_symmetric(&self.scale);
-        self.solver.factorize().map_err(ReynoldsError::Linear)?;
+        self.band_factored = false;
+        match self.cut_column().filter(|_| self.use_band) {
+            Some(cut) => {
+                self.fill_band(cut);
+                self.band.factorize().map_err(ReynoldsError::Linear)?;
+                self.band_factored = true;
+                self.band_factorizations += 1;
+            }
+            None => {
+                self.solver.scale_symmetric(&self.scale);
+                self.solver.factorize().map_err(ReynoldsError::Linear)?;
+            }
+        }
         self.factorizations += 1;
         self.scaled_solve(rhs);
         Ok(())
     }
 
+    /// The first circumferential column whose cells are all fixed (cavitated or held), if any,
+    /// on a grid with n_z ≤ n_θ. Such a column decouples its neighbours on either side, so the
+    /// matrix of the other cells, ordered along z within a column and from column to column
+    /// starting after it, is a band matrix of half-bandwidth n_z without the periodic
+    /// wrap-around, whose factorisation costs about (free cells) · n_z²/2 multiply–adds;
+    /// otherwise (no such column, or a grid longer in z than round, where that band would be
+    /// wider than the sparse factor's fronts) the general sparse factorisation.
+    fn cut_column(&self) -> Option<usize> {
+        let g = &self.grid;
+        if g.n_z > g.n_theta {
+            return None;
+        }
+        (0..g.n_theta).find(|&i| (0..g.n_z).all(|k| self.fixed(g.idx(i, k))))
+    }
+
+    /// The Jacobi-scaled matrix S A S (unit diagonal) in band form, in the ordering that starts
+    /// with the column after `cut` (row (j, k) = j n_z + k for the j-th column after it), the
+    /// fixed cells as identity rows.
+    fn fill_band(&mut self, cut: usize) {
+        let g = &self.grid;
+        let (nt, nz) = (g.n_theta, g.n_z);
+        for j in 0..nt {
+            let i = (cut + 1 + j) % nt;
+            for k in 0..nz {
+                let c = g.idx(i, k);
+                self.band_cell[j * nz + k] = c;
+                self.band_row[c] = j * nz + k;
+            }
+        }
+        self.band.clear();
+        for k in 0..nz {
+            for i in 0..nt {
+                let c = g.idx(i, k);
+                let r = self.band_row[c];
+                if self.fixed(c) {
+                    self.band.set_identity(r);
+                    continue;
+                }
+                let s = self.scale[c];
+                self.band
+                    .set(r, r, self.solver.values[self.pos_diag[c]] * s * s);
+                let e = g.idx(g.west_east(i).1, k);
+                if !self.fixed(e) {
+                    // Neither side of the cut: the east neighbour is the next column's row.
+                    let re = self.band_row[e];
+                    let a = self.solver.values[self.pos_e[c]] * s * self.scale[e];
+                    self.band.set(r.max(re), r.min(re), a);
+                }
+                if k + 1 < nz {
+                    let cn = c + nt;
+                    if !self.fixed(cn) {
+                        let a = self.solver.values[self.pos_n[c]] * s * self.scale[cn];
+                        self.band.set(r + 1, r, a);
+                    }
+                }
+            }
+        }
+    }
+
     /// Solves with the scaled factorisation: x = S (S A S)⁻¹ S b.
     fn scaled_solve(&mut self, b: &mut [f64]) {
         self.back_substitutions += 1;
+        if self.band_factored {
+            for (x, &c) in self.band_x.iter_mut().zip(&self.band_cell) {
+                *x = b[c] * self.scale[c];
+            }
+            self.band.solve_in_place(&mut self.band_x);
+            for (x, &c) in self.band_x.iter().zip(&self.band_cell) {
+                b[c] = x * self.scale[c];
+            }
+            return;
+        }
         for (v, s) in b.iter_mut().zip(&self.scale) {
             *v *= s;
         }
@@ -920,6 +1026,13 @@ mod tests {
     /// Film coefficients of a smooth wedge on a 16 x 4 grid and its solver.
     fn wedge() -> (Grid, FilmCoeffs, ReynoldsSolver) {
         let g = Grid::new(16, 4, 0.05, 0.05);
+        let f = wedge_on(&g);
+        let s = ReynoldsSolver::new(&g, &[]).unwrap();
+        (g, f, s)
+    }
+
+    /// The wedge's coefficients on the grid g: h = 40 µm (1 + 0.8 cos θ), η = 0.01 Pa s.
+    fn wedge_on(g: &Grid) -> FilmCoeffs {
         let mut f = FilmCoeffs::new(g.len());
         for k in 0..g.n_z {
             for i in 0..g.n_theta {
@@ -930,8 +1043,7 @@ mod tests {
                 f.couette[c] = h;
             }
         }
-        let s = ReynoldsSolver::new(&g, &[]).unwrap();
-        (g, f, s)
+        f
     }
 
     /// Each coefficient check at its boundary, with the coefficient and value it reports:
@@ -1090,6 +1202,70 @@ mod tests {
             }
         }
         eprintln!("perturbation against the difference of two solves: {worst:e} of the largest");
+    }
+
+    /// The band form and the sparse Cholesky give the same solution. The wedge cavitates whole
+    /// columns of its divergent part, so after the first active-set iteration (from a
+    /// pressurised start, no cut yet) its matrices are factorised in band form; a film
+    /// squeezed everywhere (no sliding, the journal approaching) stays pressurised, has no cut
+    /// and is factorised by the sparse Cholesky alone, as is the wedge on a grid longer in z
+    /// than round (16 × 4 transposed: 4 × 16). Pressures and the perturbation
+    /// response (a back-substitution on the last factorisation) equal those of the sparse
+    /// Cholesky to 1e-12 of the largest (round-off of two orderings of one factorisation).
+    #[test]
+    fn a_cut_column_is_factorised_in_band_form_with_the_same_solution() {
+        let (g, wedge_f, _) = wedge();
+        let mut squeezed = wedge_f.clone();
+        squeezed.squeeze.iter_mut().for_each(|q| *q = -1e-3);
+        let tall = Grid::new(4, 16, 0.05, 0.05);
+        let tall_f = wedge_on(&tall);
+        for (name, g, f, u, band_form) in [
+            ("wedge", &g, &wedge_f, 10.0, true),
+            ("squeezed", &g, &squeezed, 0.0, false),
+            ("tall wedge", &tall, &tall_f, 10.0, false),
+        ] {
+            let n = g.len();
+            let mut band = ReynoldsSolver::new(g, &[]).unwrap();
+            let mut sparse = ReynoldsSolver::new(g, &[]).unwrap();
+            sparse.use_band = false;
+            let mut out = Vec::new();
+            for s in [&mut band, &mut sparse] {
+                let (mut p, mut rhs) = (vec![1.0; n], vec![0.0; n]);
+                s.solve(f, u, &mut p, &mut rhs).unwrap();
+                let mut r: Vec<f64> = (0..n).map(|c| (c as f64).sin()).collect();
+                s.solve_perturbation(&mut r);
+                out.push((p, r));
+            }
+            assert_eq!(sparse.band_factorizations(), 0, "{name}");
+            let p = &out[0].0;
+            let cut = (0..g.n_theta).any(|i| (0..g.n_z).all(|k| p[g.idx(i, k)] == 0.0));
+            if band_form {
+                assert!(cut, "{name}: a cavitated column");
+                // All but the first factorisation (of the pressurised start).
+                assert!(band.band_factorizations() >= 1, "{name}");
+                assert_eq!(
+                    band.band_factorizations() + 1,
+                    band.factorizations(),
+                    "{name}"
+                );
+            } else {
+                // The squeezed film has no cut; the tall wedge has one, but its band would be
+                // n_z = 16 wide.
+                assert_eq!(cut, name == "tall wedge", "{name}");
+                assert_eq!(band.band_factorizations(), 0, "{name}");
+            }
+            for (a, b) in [(&out[0].0, &out[1].0), (&out[0].1, &out[1].1)] {
+                let scale = b.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+                for c in 0..n {
+                    assert!(
+                        (a[c] - b[c]).abs() <= 1e-12 * scale,
+                        "{name} cell {c}: {} vs {}",
+                        a[c],
+                        b[c]
+                    );
+                }
+            }
+        }
     }
 
     /// The counters: solves, factorisations and back-substitutions, each counted as done.

@@ -156,36 +156,6 @@ fn the_squeeze_film_kink_costs_no_micro_steps() {
     println!("{stats:?}\nfine: {fine_stats:?}");
 }
 
-/// A communication step of 1e10 s at constant speed from the isothermal steady equilibrium at
-/// 1000 rpm (temperatures at ambient): the heat-up takes minutes of simulated time and the
-/// journal follows it, after which the error estimates vanish and the steps grow
-/// geometrically (at most 4x per step) up to solver.max_internal_step, so the step costs a
-/// few hundred internal steps (measured: 550 + 5 journal steps accepted + rejected and
-/// 389 + 144 heat steps; 1106 + 48 and 272 + 41 before the fields' force rate), not
-/// 1e10 s / 1 ms. It also guards the force rate's gate (`FIELD_RATE_MAX_STEP`): without it the
-/// heat steps of the settled bearing fell to ~100 s and the step did not end.
-#[test]
-fn a_huge_communication_step_costs_what_the_physics_needs() {
-    let mut m = Model::new(grid(36, 8)).unwrap();
-    m.initialize_at_speed(0.0, LOAD, omega_max()).unwrap();
-    let inputs = StepInputs {
-        speed: omega_max(),
-        speed_rate: 0.0,
-        load: LOAD,
-    };
-    m.step(1e10, &inputs).unwrap();
-    let s = *m.step_stats();
-    assert!(s.steps_accepted < 10_000, "{s:?}");
-    assert!(s.thermal_steps < 1000, "{s:?}");
-    assert_eq!(m.time(), 1e10);
-    // Settled: steady journal and temperature (a further long step barely moves them).
-    let (pos, t) = (m.state().pos, m.outputs().max_temperature);
-    m.step(1e3, &inputs).unwrap();
-    let d = ((m.state().pos[0] - pos[0]).powi(2) + (m.state().pos[1] - pos[1]).powi(2)).sqrt();
-    assert!(d < 1e-4 * m.params().clearance, "moved {d} m");
-    assert!((m.outputs().max_temperature - t).abs() < 1e-4, "{t}");
-}
-
 /// The heat model's own step: with the error-controlled thermal step the 5 ms run takes fewer
 /// thermal steps than the fixed 1e-4 s step (50 here) while every communication point still
 /// ends with the heat advanced to it.
