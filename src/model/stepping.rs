@@ -812,22 +812,18 @@ mod tests {
     /// 1000 rpm (temperatures at ambient), 36 × 8: the heat-up takes minutes of simulated time and
     /// the journal follows it, after which the error estimates vanish and the steps grow
     /// geometrically (at most 4x per step) up to solver.max_internal_step, so the step costs a
-    /// few hundred internal steps (measured: 550 + 5 journal steps accepted + rejected and
-    /// 389 + 144 heat steps; 1106 + 48 and 272 + 41 before the fields' force rate), not
-    /// 1e10 s / 1 ms. It also guards the force rate's gate (`FIELD_RATE_MAX_STEP`): without it the
-    /// heat steps of the settled bearing fell to ~100 s and the step did not end.
-    ///
-    /// Known limit (README "Robustness"): past about 2e6 s of simulated time, at heat steps of
-    /// 1e5–1e6 s, the journal and the temperatures, coupled explicitly from one heat step to
-    /// the next, can start an oscillation that grows (T_max ±1 to ±15 mK, the journal ±0.2 nm)
-    /// and holds the heat steps near 1e2–1e3 s, so that the step does not end in any useful
-    /// time. Whether it starts depends on round-off: with the load perturbed by 1e-12, 1e-11,
-    /// 3e-11 and 1e-10 of itself, two of the four runs stalled (more than 40 s here against 7 s)
-    /// with the sparse Cholesky for every Reynolds matrix, and all with the band form at the
-    /// cut columns (`ReynoldsSolver::use_band`), which tracks the sparse one to the printed
-    /// digits for the first 236 heat steps (to 2e6 s) and then drifts off. The first 1e5 s
-    /// (the heat-up and settling, 235 journal and 217 heat steps) came out identical for all
-    /// ten. So the case is run, as when it was written, with the sparse Cholesky throughout.
+    /// few hundred internal steps (measured: 246 + 3 journal steps accepted + rejected and
+    /// 230 + 1 heat steps), not 1e10 s / 1 ms. It guards the fields' hold after long heat steps
+    /// (`commit_heat`) and the force rate's gate (`FIELD_RATE_MAX_STEP`): with the fields
+    /// extrapolated along their last rates after heat steps of 1e5–1e6 s, the journal and the
+    /// temperatures, coupled explicitly from one heat step to the next, started an oscillation
+    /// past ~2e6 s that grew (T_max ±1 to ±15 mK, the journal ±0.2 nm) and held the heat steps
+    /// near 1e2–1e3 s, so the step did not end in useful time; whether it started was a matter
+    /// of round-off (the load perturbed by 1e-12…1e-10 of itself: two of four runs stalled with
+    /// the sparse Cholesky for every Reynolds matrix, all with the band form; the passing runs
+    /// took 550 + 5 journal and 389 + 144 heat steps). With the hold all of them take the
+    /// same 246 + 3 and 230 + 1. Without the gate the heat steps of the settled bearing fell to
+    /// ~100 s and the step did not end either.
     #[test]
     fn a_huge_communication_step_costs_what_the_physics_needs() {
         let p = Params {
@@ -836,7 +832,6 @@ mod tests {
             ..Params::default()
         };
         let mut m = Model::new(p).unwrap();
-        m.ws.solver.film.reynolds.use_band = false;
         let w = 1000.0 * std::f64::consts::PI / 30.0;
         m.initialize_at_speed(0.0, 1000.0, w).unwrap();
         let inputs = StepInputs {

@@ -7,6 +7,7 @@ use super::coupling::FilmSolver;
 use super::error::{failed, Failure, ModelError};
 use super::state::{FilmFields, State};
 use super::stats::StepStats;
+use super::stepping::FIELD_RATE_MAX_STEP;
 use super::Core;
 use crate::params::Params;
 use crate::thermal::{FilmInput, InitialGuess, ThermalModel, ThermalState};
@@ -287,17 +288,29 @@ fn error_estimate(link: &ThermalLink, st: &State, h: f64) -> f64 {
 
 /// Accepts the heat step of [`heat_update`]: its rate and length become the controller's
 /// history, nothing is pending; the film's fields take the rates of this step (their change
-/// over it: the extrapolated value's rate corrected by what it missed at the step's end).
+/// over it: the extrapolated value's rate corrected by what it missed at the step's end), or,
+/// after a step longer than [`FIELD_RATE_MAX_STEP`], are held (rates zero) until the next.
 pub(crate) fn commit_heat(link: &ThermalLink, st: &mut State) {
     let h = st.thermal_pending;
     let x = &link.extrapolated;
     let r = &mut st.field_rates;
-    for c in 0..r.ln_eta.len() {
-        r.ln_eta[c] += (st.eta[c].ln() - x.ln_eta[c]) / h;
-        r.delta_tb[c] += (st.delta_tb[c] - x.delta_tb[c]) / h;
-    }
-    for k in 0..r.delta_tj.len() {
-        r.delta_tj[k] += (st.delta_tj[k] - x.delta_tj[k]) / h;
+    if h > FIELD_RATE_MAX_STEP {
+        // A long heat step in a settling bearing: the fields are held until the next heat
+        // step. Extrapolated, the step-to-step alternation of the explicit journal–heat
+        // coupling is amplified by 1 + 2h/h_prev (an alternating sequence continued along its
+        // last difference), and past ~2e6 s of a 36 × 8 heat-up it grew into an oscillation
+        // that held the heat steps near 1e2–1e3 s (docs/model.md §7).
+        r.ln_eta.iter_mut().for_each(|q| *q = 0.0);
+        r.delta_tb.iter_mut().for_each(|q| *q = 0.0);
+        r.delta_tj.iter_mut().for_each(|q| *q = 0.0);
+    } else {
+        for c in 0..r.ln_eta.len() {
+            r.ln_eta[c] += (st.eta[c].ln() - x.ln_eta[c]) / h;
+            r.delta_tb[c] += (st.delta_tb[c] - x.delta_tb[c]) / h;
+        }
+        for k in 0..r.delta_tj.len() {
+            r.delta_tj[k] += (st.delta_tj[k] - x.delta_tj[k]) / h;
+        }
     }
     st.fields_time = st.time;
     for (r, (t, s)) in [
@@ -354,6 +367,60 @@ mod tests {
         .unwrap();
         let link = m.ws.thermal.as_ref().unwrap();
         (link.model.solver_stats().iterations, *m.outputs())
+    }
+
+    /// The film fields' rates an accepted heat step leaves: after a step of at most
+    /// FIELD_RATE_MAX_STEP the rate they were extrapolated along, corrected by what that missed
+    /// at the step's end ((value − extrapolated)/h on top of the old rate, exact here to
+    /// round-off); after a longer step zero (the fields held until the next heat step),
+    /// whatever the old rates and the miss.
+    #[test]
+    fn a_long_heat_step_holds_the_fields_until_the_next() {
+        use super::{commit_heat, FIELD_RATE_MAX_STEP};
+        let p = Params {
+            n_theta: 12,
+            n_z: 4,
+            ..Params::default()
+        };
+        let mut m = Model::new(p).unwrap();
+        m.initialize(0.0, 1000.0).unwrap();
+        let link = m.ws.thermal.as_mut().expect("thermal model on");
+        let (old, miss) = ([0.5, 1e-9, 2e-9], [0.25, 1e-9, -3e-9]);
+        for (h, held) in [
+            (1.0, false),
+            (FIELD_RATE_MAX_STEP, false),
+            (1.0001 * FIELD_RATE_MAX_STEP, true),
+        ] {
+            let mut st = m.state.clone();
+            let r = &mut st.field_rates;
+            r.ln_eta.iter_mut().for_each(|q| *q = old[0]);
+            r.delta_tb.iter_mut().for_each(|q| *q = old[1]);
+            r.delta_tj.iter_mut().for_each(|q| *q = old[2]);
+            let x = &mut link.extrapolated;
+            for c in 0..st.eta.len() {
+                x.ln_eta[c] = st.eta[c].ln() - miss[0];
+                x.delta_tb[c] = st.delta_tb[c] - miss[1];
+            }
+            for k in 0..st.delta_tj.len() {
+                x.delta_tj[k] = st.delta_tj[k] - miss[2];
+            }
+            st.thermal_pending = h;
+            commit_heat(link, &mut st);
+            let r = &st.field_rates;
+            for (i, rates) in [&r.ln_eta, &r.delta_tb, &r.delta_tj]
+                .into_iter()
+                .enumerate()
+            {
+                let want = if held { 0.0 } else { old[i] + miss[i] / h };
+                for &q in rates.iter() {
+                    assert!(
+                        (q - want).abs() <= 1e-12 * want.abs(),
+                        "h = {h}, field {i}: {q} against {want}"
+                    );
+                }
+            }
+            assert_eq!((st.h_heat_prev, st.thermal_pending), (h, 0.0));
+        }
     }
 
     /// The coupled model's heat solves stop at HEAT_SOLVE_TOLERANCE (1e-9), not at the
