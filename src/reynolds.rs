@@ -922,7 +922,7 @@ impl ReynoldsSolver {
     /// The first circumferential column whose cells are all fixed (cavitated or held), if any,
     /// on a grid with n_z ≤ n_θ. Such a column decouples its neighbours on either side, so the
     /// matrix of the other cells, ordered along z within a column and from column to column
-    /// starting after it, is a band matrix of half-bandwidth n_z without the periodic
+    /// starting at it, is a band matrix of half-bandwidth n_z without the periodic
     /// wrap-around, whose factorisation costs about (free cells) · n_z²/2 multiply–adds;
     /// otherwise (no such column, or a grid longer in z than round, where that band would be
     /// wider than the sparse factor's fronts) the general sparse factorisation.
@@ -935,13 +935,13 @@ impl ReynoldsSolver {
     }
 
     /// The Jacobi-scaled matrix S A S (unit diagonal) in band form, in the ordering that starts
-    /// with the column after `cut` (row (j, k) = j n_z + k for the j-th column after it), the
-    /// fixed cells as identity rows.
+    /// with the column `cut` (row (j, k) = j n_z + k for the j-th column from it; the cut's
+    /// own cells, all fixed, are the first n_z rows), the fixed cells as identity rows.
     fn fill_band(&mut self, cut: usize) {
         let g = &self.grid;
         let (nt, nz) = (g.n_theta, g.n_z);
         for j in 0..nt {
-            let i = (cut + 1 + j) % nt;
+            let i = (cut + j) % nt;
             for k in 0..nz {
                 let c = g.idx(i, k);
                 self.band_cell[j * nz + k] = c;
@@ -1209,7 +1209,8 @@ mod tests {
     /// pressurised start, no cut yet) its matrices are factorised in band form; a film
     /// squeezed everywhere (no sliding, the journal approaching) stays pressurised, has no cut
     /// and is factorised by the sparse Cholesky alone, as is the wedge on a grid longer in z
-    /// than round (16 × 4 transposed: 4 × 16). Pressures and the perturbation
+    /// than round (16 × 4 transposed: 4 × 16); on a square grid (8 × 8) the band form is
+    /// still taken. Pressures and the perturbation
     /// response (a back-substitution on the last factorisation) equal those of the sparse
     /// Cholesky to 1e-12 of the largest (round-off of two orderings of one factorisation).
     #[test]
@@ -1219,10 +1220,13 @@ mod tests {
         squeezed.squeeze.iter_mut().for_each(|q| *q = -1e-3);
         let tall = Grid::new(4, 16, 0.05, 0.05);
         let tall_f = wedge_on(&tall);
+        let square = Grid::new(8, 8, 0.05, 0.05);
+        let square_f = wedge_on(&square);
         for (name, g, f, u, band_form) in [
             ("wedge", &g, &wedge_f, 10.0, true),
             ("squeezed", &g, &squeezed, 0.0, false),
             ("tall wedge", &tall, &tall_f, 10.0, false),
+            ("square wedge", &square, &square_f, 10.0, true),
         ] {
             let n = g.len();
             let mut band = ReynoldsSolver::new(g, &[]).unwrap();
