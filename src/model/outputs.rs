@@ -154,9 +154,10 @@ pub(crate) fn outputs(
     let fb = [f.f_h[0] + f.f_c[0], f.f_h[1] + f.f_c[1]];
     let fbn = (fb[0] * fb[0] + fb[1] * fb[1]).sqrt();
     let attitude = if e > 0.0 {
-        ((x * core.load_dir[0] + y * core.load_dir[1]) / e)
-            .clamp(-1.0, 1.0)
-            .acos()
+        // atan2 of the cross and dot products: accurate to round-off at every angle (an acos
+        // of the cosine loses digits near 0 and π, ~1e-14 relative at 3°).
+        let [lx, ly] = core.load_dir;
+        (x * ly - y * lx).abs().atan2(x * lx + y * ly)
     } else {
         0.0
     };
@@ -211,10 +212,10 @@ mod tests {
     }
 
     /// docs/model.md §13, each output by another route than the code's (hypot for the
-    /// magnitudes, the angle between the vectors by atan2 of their cross and dot products):
-    /// equal to round-off, 1e-15 relative (measured ≤ 1.5e-16), the attitude angle to 2e-14
-    /// (measured 8.6e-15: the code's acos of a cosine loses digits that atan2 keeps), on a
-    /// state where every output is nonzero.
+    /// magnitudes; the attitude angle back through its cosine and sine, which times the
+    /// eccentricity give the dot and cross products of position and load direction): equal to
+    /// round-off, 1e-15 relative (measured ≤ 1.5e-16; an acos of the cosine, as the code
+    /// had, was 3e-14 off at this state's 2.8°), on a state where every output is nonzero.
     #[test]
     fn outputs_follow_their_definitions() {
         let m = rubbing();
@@ -234,8 +235,14 @@ mod tests {
         assert_eq!((o.journal_x, o.journal_y), (x, y));
         close(o.eccentricity_ratio, x.hypot(y) / p.clearance, "ε");
         let [lx, ly] = [p.load_angle.cos(), p.load_angle.sin()];
-        let attitude = (x * ly - y * lx).abs().atan2(x * lx + y * ly);
-        within(o.attitude_angle, attitude, 2e-14, "attitude angle");
+        let e = x.hypot(y);
+        let phi = o.attitude_angle;
+        close(phi.cos() * e, x * lx + y * ly, "attitude angle's cosine");
+        close(
+            phi.sin() * e,
+            (x * ly - y * lx).abs(),
+            "attitude angle's sine",
+        );
         let f = &st.forces;
         close(o.contact_force, f.f_c[0].hypot(f.f_c[1]), "contact force");
         close(o.hydrodynamic_force, f.f_h[0].hypot(f.f_h[1]), "film force");
