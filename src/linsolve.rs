@@ -198,6 +198,9 @@ pub struct BandCholesky {
     /// Unit rows and columns (no coupling), and 1/L[c, c] (the solves multiply).
     identity: Vec<bool>,
     inv_diag: Vec<f64>,
+    /// The non-identity rows in order, listed by the factorisation for the solves (which then
+    /// neither test nor branch on the identity rows; capacity n, no allocation).
+    free: Vec<usize>,
     factored: bool,
 }
 
@@ -210,6 +213,7 @@ impl BandCholesky {
             band: vec![0.0; n * (b + 1)],
             identity: vec![false; n],
             inv_diag: vec![1.0; n],
+            free: Vec::with_capacity(n),
             factored: false,
         }
     }
@@ -245,6 +249,7 @@ impl BandCholesky {
     /// Factorises the matrix set since [`BandCholesky::clear`] in place (no allocation).
     pub fn factorize(&mut self) -> Result<(), SolveError> {
         self.factored = false;
+        self.free.clear();
         let (n, b, w) = (self.n, self.b, self.b + 1);
         for c in 0..n {
             let col = c * w;
@@ -264,6 +269,7 @@ impl BandCholesky {
             let l = d.sqrt();
             self.band[col] = l;
             self.inv_diag[c] = 1.0 / l;
+            self.free.push(c);
             let m = b.min(n - 1 - c);
             for v in &mut self.band[col + 1..=col + m] {
                 *v /= l;
@@ -294,10 +300,7 @@ impl BandCholesky {
         );
         let (n, b, w) = (self.n, self.b, self.b + 1);
         assert_eq!(x.len(), n);
-        for c in 0..n {
-            if self.identity[c] {
-                continue;
-            }
+        for &c in &self.free {
             let col = c * w;
             let m = b.min(n - 1 - c);
             let xc = x[c] * self.inv_diag[c];
@@ -309,14 +312,18 @@ impl BandCholesky {
                 *xr -= l * xc;
             }
         }
-        for c in (0..n).rev() {
-            if self.identity[c] {
-                continue;
-            }
+        for &c in self.free.iter().rev() {
             let col = c * w;
             let m = b.min(n - 1 - c);
-            let s = band_dot(&self.band[col + 1..=col + m], &x[c + 1..=c + m]);
-            x[c] = (x[c] - s) * self.inv_diag[c];
+            if m == 0 {
+                x[c] *= self.inv_diag[c];
+                continue;
+            }
+            // x[c + 1], solved the row before, enters last: the inner product of the rows
+            // further on runs while it is being solved (the rows' chain of dependence is
+            // then one multiply–add long, not the whole sum's).
+            let s = band_dot(&self.band[col + 2..=col + m], &x[c + 2..=c + m]);
+            x[c] = (x[c] - s - self.band[col + 1] * x[c + 1]) * self.inv_diag[c];
         }
     }
 }
