@@ -821,7 +821,8 @@ mod tests {
     /// near 1e2–1e3 s, so the step did not end in useful time; whether it started was a matter
     /// of round-off (the load perturbed by 1e-12…1e-10 of itself: two of four runs stalled with
     /// the sparse Cholesky for every Reynolds matrix, all with the band form; the passing runs
-    /// took 550 + 5 journal and 389 + 144 heat steps). With the hold all of them take the
+    /// took 550 + 5 journal and 389 + 144 heat steps). With the hold the four runs measured (the
+    /// same perturbations, and a round-off change of the band back-substitution) took the
     /// same 246 + 3 and 230 + 1. Without the gate the heat steps of the settled bearing fell to
     /// ~100 s and the step did not end either.
     #[test]
