@@ -636,60 +636,65 @@ mod tests {
 
     /// The band factorisation against the matrix it factorises: a diagonally dominant band
     /// matrix (n = 23, b = 4, zeros and non-zeros inside the band, so the fill matters) with
-    /// identity rows at the start, inside and at the end; x is recovered from A x to 1e-13
+    /// identity rows at the start, inside and at the end, and with identity rows only inside
+    /// (the first and last rows free); x is recovered from A x to 1e-13
     /// (round-off of a well-conditioned system of this size); the identity rows return their
     /// right-hand side unchanged. A zero or negative pivot and a NaN are refused.
     #[test]
     fn band_cholesky_solves_with_identity_rows_and_refuses_indefinite_matrices() {
         let (n, b) = (23, 4);
-        let ident = [0usize, 9, 22];
-        let mut a = vec![vec![0.0; n]; n];
-        for r in 0..n {
-            for c in r.saturating_sub(b)..r {
-                if !ident.contains(&r) && !ident.contains(&c) {
-                    let v = ((r * 7 + c * 3) % 5) as f64 * 0.1 - 0.2;
-                    a[r][c] = v;
-                    a[c][r] = v;
+        // Identity rows at both ends and inside; then only inside, so that the first and the
+        // last row (no band below it) are free.
+        for ident in [&[0usize, 9, 22][..], &[9, 10]] {
+            let mut a = vec![vec![0.0; n]; n];
+            for r in 0..n {
+                for c in r.saturating_sub(b)..r {
+                    if !ident.contains(&r) && !ident.contains(&c) {
+                        let v = ((r * 7 + c * 3) % 5) as f64 * 0.1 - 0.2;
+                        a[r][c] = v;
+                        a[c][r] = v;
+                    }
                 }
             }
-        }
-        for r in 0..n {
-            a[r][r] = if ident.contains(&r) {
-                1.0
-            } else {
-                1.0 + a[r].iter().map(|v| v.abs()).sum::<f64>()
-            };
+            for r in 0..n {
+                a[r][r] = if ident.contains(&r) {
+                    1.0
+                } else {
+                    1.0 + a[r].iter().map(|v| v.abs()).sum::<f64>()
+                };
+            }
+            let mut bc = BandCholesky::new(n, b);
+            assert_eq!(bc.n(), n);
+            for round in 0..2 {
+                // The second round re-uses the storage of the first (clear, then set anew).
+                bc.clear();
+                for r in 0..n {
+                    if ident.contains(&r) {
+                        bc.set_identity(r);
+                        continue;
+                    }
+                    for c in r.saturating_sub(b)..=r {
+                        bc.set(r, c, a[r][c]);
+                    }
+                }
+                bc.factorize().unwrap();
+                let x: Vec<f64> = (0..n)
+                    .map(|i| (i as f64 * 0.7 + round as f64).cos())
+                    .collect();
+                let mut y: Vec<f64> = (0..n)
+                    .map(|r| (0..n).map(|c| a[r][c] * x[c]).sum())
+                    .collect();
+                let y0 = y.clone();
+                bc.solve_in_place(&mut y);
+                for i in 0..n {
+                    assert!((y[i] - x[i]).abs() < 1e-13, "row {i}: {} vs {}", y[i], x[i]);
+                }
+                for &r in ident {
+                    assert_eq!(y[r], y0[r], "identity row {r}");
+                }
+            }
         }
         let mut bc = BandCholesky::new(n, b);
-        assert_eq!(bc.n(), n);
-        for round in 0..2 {
-            // The second round re-uses the storage of the first (clear, then set anew).
-            bc.clear();
-            for r in 0..n {
-                if ident.contains(&r) {
-                    bc.set_identity(r);
-                    continue;
-                }
-                for c in r.saturating_sub(b)..=r {
-                    bc.set(r, c, a[r][c]);
-                }
-            }
-            bc.factorize().unwrap();
-            let x: Vec<f64> = (0..n)
-                .map(|i| (i as f64 * 0.7 + round as f64).cos())
-                .collect();
-            let mut y: Vec<f64> = (0..n)
-                .map(|r| (0..n).map(|c| a[r][c] * x[c]).sum())
-                .collect();
-            let y0 = y.clone();
-            bc.solve_in_place(&mut y);
-            for i in 0..n {
-                assert!((y[i] - x[i]).abs() < 1e-13, "row {i}: {} vs {}", y[i], x[i]);
-            }
-            for &r in &ident {
-                assert_eq!(y[r], y0[r], "identity row {r}");
-            }
-        }
         for bad in [0.0, -1.0, f64::NAN] {
             bc.clear();
             bc.set(0, 0, 4.0);
