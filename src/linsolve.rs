@@ -639,7 +639,8 @@ mod tests {
     /// identity rows at the start, inside and at the end, and with identity rows only inside
     /// (the first and last rows free); x is recovered from A x to 1e-13
     /// (round-off of a well-conditioned system of this size); the identity rows return their
-    /// right-hand side unchanged. A zero or negative pivot and a NaN are refused.
+    /// right-hand side unchanged. A zero, negative, NaN or infinite pivot is refused (the last
+    /// pivot of a 2 × 2 matrix, so that nothing after it could refuse it instead).
     #[test]
     fn band_cholesky_solves_with_identity_rows_and_refuses_indefinite_matrices() {
         let (n, b) = (23, 4);
@@ -694,12 +695,14 @@ mod tests {
                 }
             }
         }
-        let mut bc = BandCholesky::new(n, b);
-        for bad in [0.0, -1.0, f64::NAN] {
+        // A 2 × 2 matrix, so that the bad pivot is the last one: refused there, not by the
+        // NaN that accepting it would spread to later rows.
+        let mut bc = BandCholesky::new(2, 1);
+        for bad in [0.0, -1.0, f64::NAN, f64::INFINITY] {
             bc.clear();
             bc.set(0, 0, 4.0);
             bc.set(1, 0, 1.0);
-            // Pivot of row 1: bad − 1/4 (≤ 0 for 0 and −1).
+            // Pivot of row 1: (bad + 1/4) − 1/4 = bad exactly (0, −1, NaN, ∞).
             bc.set(1, 1, bad + 0.25);
             assert_eq!(
                 bc.factorize(),
