@@ -13,13 +13,13 @@ use std::hint::black_box;
 fn setup(nt: usize, nz: usize, eps: f64) -> (ReynoldsSolver, FilmCoeffs, f64) {
     let p = Params::default();
     let g = Grid::new(nt, nz, p.bearing_radius, p.bearing_width);
-    let s = Surfaces {
-        rough: true,
-        sigma: p.sigma(),
-        sigma_j: p.journal_roughness,
-        sigma_b: p.bearing_roughness,
-        gamma: 1.0,
-    };
+    let s = Surfaces::new(
+        true,
+        p.sigma(),
+        p.journal_roughness,
+        p.bearing_roughness,
+        1.0,
+    );
     let mut f = FilmCoeffs::new(g.len());
     for k in 0..nz {
         for i in 0..nt {

@@ -124,8 +124,8 @@ fn cell_coeffs(
         return None;
     }
     let k = hf * hf * hf / (12.0 * eta);
-    let upwind = if surfaces.rough {
-        contact_upwind_weight(hc / surfaces.sigma)
+    let upwind = if surfaces.rough() {
+        contact_upwind_weight(hc / surfaces.sigma())
     } else {
         0.0
     };
@@ -190,7 +190,7 @@ impl FilmCoeffs {
         eta: &[f64],
         d: &mut FilmCoeffs,
     ) {
-        if !surfaces.rough {
+        if !surfaces.rough() {
             for c in 0..h.len() {
                 let k = 3.0 * h[c] * h[c] / (12.0 * eta[c]);
                 d.kx[c] = k;
@@ -201,7 +201,7 @@ impl FilmCoeffs {
             }
             return;
         }
-        let dh = 1e-4 * surfaces.sigma;
+        let dh = 1e-4 * surfaces.sigma();
         for c in 0..h.len() {
             let up = cell_coeffs(surfaces, h[c] + dh, dhdt[c], eta[c]);
             let dn = cell_coeffs(surfaces, h[c] - dh, dhdt[c], eta[c]);
@@ -1311,13 +1311,7 @@ mod tests {
     #[test]
     fn couette_face_derivative_matches_differences_in_the_blend_band() {
         let sigma = 1e-6;
-        let rough = Surfaces {
-            rough: true,
-            sigma,
-            sigma_j: sigma / 2f64.sqrt(),
-            sigma_b: sigma / 2f64.sqrt(),
-            gamma: 1.0,
-        };
+        let rough = Surfaces::new(true, sigma, sigma / 2f64.sqrt(), sigma / 2f64.sqrt(), 1.0);
         let coeffs = |h: [f64; 2]| {
             let mut f = FilmCoeffs::new(2);
             let mut flow = FlowFactors::new(2);
@@ -1372,13 +1366,7 @@ mod tests {
     /// exactly as well as below it.
     #[test]
     fn assembly_refuses_bad_and_touching_films_at_their_boundaries() {
-        let smooth = Surfaces {
-            rough: false,
-            sigma: 1e-6,
-            sigma_j: 0.7e-6,
-            sigma_b: 0.7e-6,
-            gamma: 1.0,
-        };
+        let smooth = Surfaces::new(false, 1e-6, 0.7e-6, 0.7e-6, 1.0);
         let h_max = 1e-3;
         let run = |s: &Surfaces, h_mid: f64| {
             let h = [2e-5, h_mid, 2e-5];
@@ -1409,10 +1397,7 @@ mod tests {
         );
         assert_eq!(run(&smooth, 1e-9), Ok(()));
         // Rough surfaces keep a flow thickness where the nominal gap closes.
-        let rough = Surfaces {
-            rough: true,
-            ..smooth
-        };
+        let rough = smooth.with_roughness(true);
         assert_eq!(run(&rough, 0.0), Ok(()));
         assert_eq!(run(&rough, -2e-6), Ok(()));
     }

@@ -43,7 +43,7 @@ const SHEAR_TABLE: [(f64, f64, f64, f64, f64, f64); 7] = [
 pub const GAMMA_MIN: f64 = 1.0 / 9.0;
 pub const GAMMA_MAX: f64 = 9.0;
 
-fn pressure_row(row: (f64, f64, f64, f64), h: f64) -> f64 {
+fn pressure_row(row: PressureRow, h: f64) -> f64 {
     let (g, c, r, hmin) = row;
     let h = h.max(hmin);
     if g <= 1.0 {
@@ -53,33 +53,64 @@ fn pressure_row(row: (f64, f64, f64, f64), h: f64) -> f64 {
     }
 }
 
-/// Interpolates a tabulated function of γ linearly in ln γ; outside the table (γ < 1/9 or
-/// γ > 9, which the parameter check refuses, but which 1/γ of φ_z can reach by a rounding) the
-/// end row holds.
-fn interp_gamma<const N: usize, T: Copy>(
-    table: &[T; N],
-    gamma_of: fn(&T) -> f64,
-    gamma: f64,
-    f: impl Fn(T) -> f64,
-) -> f64 {
-    let lg = gamma.ln();
-    if gamma <= gamma_of(&table[0]) {
-        return f(table[0]);
+/// The rows of a Patir–Cheng table that a Peklenik number γ reads and their blend, linear in
+/// ln γ; outside the table (γ < 1/9 or γ > 9, which the parameter check refuses, but which 1/γ
+/// of φ_z can reach by a rounding) the end row holds. Worked out once per [`Surfaces`] (three
+/// logarithms and a search per factor and cell otherwise); [`GammaRows::eval`] gives bit for bit
+/// what the blend worked out at each call gives.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum GammaRows<T> {
+    /// One row: γ at or beyond a table end, or on a row (blend weight exactly 1; the other
+    /// row's term is then an exact zero, so leaving it out changes no bit).
+    One(T),
+    /// (1 − t)·f(a) + t·f(b).
+    Blend { a: T, b: T, t: f64 },
+}
+
+impl<T: Copy> GammaRows<T> {
+    fn new<const N: usize>(table: &[T; N], gamma_of: fn(&T) -> f64, gamma: f64) -> GammaRows<T> {
+        let lg = gamma.ln();
+        if gamma <= gamma_of(&table[0]) {
+            return GammaRows::One(table[0]);
+        }
+        for w in table.windows(2) {
+            let (a, b) = (w[0], w[1]);
+            let (ga, gb) = (gamma_of(&a), gamma_of(&b));
+            if gamma <= gb {
+                let t = (lg - ga.ln()) / (gb.ln() - ga.ln());
+                return if t == 1.0 {
+                    GammaRows::One(b)
+                } else {
+                    GammaRows::Blend { a, b, t }
+                };
+            }
+        }
+        GammaRows::One(table[N - 1])
     }
-    for w in table.windows(2) {
-        let (a, b) = (w[0], w[1]);
-        let (ga, gb) = (gamma_of(&a), gamma_of(&b));
-        if gamma <= gb {
-            let t = (lg - ga.ln()) / (gb.ln() - ga.ln());
-            return (1.0 - t) * f(a) + t * f(b);
+
+    #[inline]
+    fn eval(&self, f: impl Fn(T) -> f64) -> f64 {
+        match *self {
+            GammaRows::One(r) => f(r),
+            GammaRows::Blend { a, b, t } => (1.0 - t) * f(a) + t * f(b),
         }
     }
-    f(table[N - 1])
+}
+
+type PressureRow = (f64, f64, f64, f64);
+type ShearRow = (f64, f64, f64, f64, f64, f64);
+
+fn pressure_rows(gamma: f64) -> GammaRows<PressureRow> {
+    GammaRows::new(&PRESSURE_TABLE, |r| r.0, gamma)
+}
+
+fn shear_rows(gamma: f64) -> GammaRows<ShearRow> {
+    GammaRows::new(&SHEAR_TABLE, |r| r.0, gamma.clamp(GAMMA_MIN, GAMMA_MAX))
 }
 
 /// Pressure flow factor φ_x(H, γ) in the sliding direction.
 pub fn phi_x(h: f64, gamma: f64) -> f64 {
-    interp_gamma(&PRESSURE_TABLE, |r| r.0, gamma, |row| pressure_row(row, h))
+    pressure_rows(gamma).eval(|row| pressure_row(row, h))
 }
 
 /// Pressure flow factor across the sliding direction, φ_z(H, γ) = φ_x(H, 1/γ).
@@ -87,7 +118,7 @@ pub fn phi_z(h: f64, gamma: f64) -> f64 {
     phi_x(h, 1.0 / gamma)
 }
 
-fn shear_row(row: (f64, f64, f64, f64, f64, f64), h: f64) -> f64 {
+fn shear_row(row: ShearRow, h: f64) -> f64 {
     let (_, a1, a_1, a_2, a_3, a2) = row;
     let h = h.max(0.5);
     if h <= 5.0 {
@@ -99,22 +130,22 @@ fn shear_row(row: (f64, f64, f64, f64, f64, f64), h: f64) -> f64 {
 
 /// Shear flow factor Φ_s(H, γ) of one rough surface (Patir–Cheng 1979), γ ∈ [1/9, 9].
 pub fn shear_factor(h: f64, gamma: f64) -> f64 {
-    interp_gamma(
-        &SHEAR_TABLE,
-        |r| r.0,
-        gamma.clamp(GAMMA_MIN, GAMMA_MAX),
-        |row| shear_row(row, h),
-    )
+    shear_rows(gamma).eval(|row| shear_row(row, h))
 }
 
 /// Combined shear flow factor φ_s = Vr_J Φ_s(H) − Vr_B Φ_s(H) with Vr_i = σ_i²/σ²
 /// (journal = moving surface), both surfaces of Peklenik number γ.
 pub fn phi_s(h: f64, gamma: f64, sigma_j: f64, sigma_b: f64) -> f64 {
-    let s2 = sigma_j * sigma_j + sigma_b * sigma_b;
-    if s2 == 0.0 {
-        return 0.0;
+    match shear_weight(sigma_j, sigma_b) {
+        Some(w) => w * shear_factor(h, gamma),
+        None => 0.0,
     }
-    (sigma_j * sigma_j - sigma_b * sigma_b) / s2 * shear_factor(h, gamma)
+}
+
+/// (σ_J² − σ_B²)/σ² of [`phi_s`]; None without roughness (σ = 0).
+fn shear_weight(sigma_j: f64, sigma_b: f64) -> Option<f64> {
+    let s2 = sigma_j * sigma_j + sigma_b * sigma_b;
+    (s2 != 0.0).then(|| (sigma_j * sigma_j - sigma_b * sigma_b) / s2)
 }
 
 /// Standard normal CDF ½[1 + erf(H/√2)].
@@ -154,25 +185,85 @@ pub struct Factors {
 }
 
 /// Surface model: rough (Patir–Cheng/Wu–Zheng) or smooth (all factors 1, h̄_T = max(h, 0)).
+/// Built by [`Surfaces::new`], which works out what the factors' evaluation needs of γ and the
+/// σ's once (the fields are private so that it cannot go stale).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Surfaces {
-    pub rough: bool,
-    pub sigma: f64,
-    pub sigma_j: f64,
-    pub sigma_b: f64,
-    pub gamma: f64,
+    rough: bool,
+    sigma: f64,
+    sigma_j: f64,
+    sigma_b: f64,
+    gamma: f64,
+    fits: Fits,
+}
+
+/// What [`Surfaces::factors`] and [`Surfaces::flow_thickness`] need of the parameters: the
+/// table rows of φ_x, φ_z (the same as φ_x's for γ = 1, evaluated once then) and Φ_s, the
+/// surfaces' weight of Φ_s in φ_s, and the fourth power of the flow-thickness floor.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Fits {
+    pressure_x: GammaRows<PressureRow>,
+    pressure_z: GammaRows<PressureRow>,
+    shear: GammaRows<ShearRow>,
+    shear_weight: Option<f64>,
+    h_min4: f64,
 }
 
 impl Surfaces {
+    /// Surfaces of combined RMS roughness `sigma` [m] (of the journal `sigma_j`, of the bore
+    /// `sigma_b`) and Peklenik number `gamma`; `rough` false: smooth (the factors all 1).
+    pub fn new(rough: bool, sigma: f64, sigma_j: f64, sigma_b: f64, gamma: f64) -> Surfaces {
+        let h_min = sigma * mean_gap(FLOW_H_MIN);
+        Surfaces {
+            rough,
+            sigma,
+            sigma_j,
+            sigma_b,
+            gamma,
+            fits: Fits {
+                pressure_x: pressure_rows(gamma),
+                pressure_z: pressure_rows(1.0 / gamma),
+                shear: shear_rows(gamma),
+                shear_weight: shear_weight(sigma_j, sigma_b),
+                h_min4: h_min.powi(4),
+            },
+        }
+    }
+
     /// The surfaces of a parameter set (combined σ = √(σ_J² + σ_B²), Peklenik number γ).
     pub fn from_params(p: &crate::params::Params) -> Surfaces {
-        Surfaces {
-            rough: p.roughness_on,
-            sigma: p.sigma(),
-            sigma_j: p.journal_roughness,
-            sigma_b: p.bearing_roughness,
-            gamma: p.roughness_gamma,
-        }
+        Surfaces::new(
+            p.roughness_on,
+            p.sigma(),
+            p.journal_roughness,
+            p.bearing_roughness,
+            p.roughness_gamma,
+        )
+    }
+
+    /// The same surfaces made smooth (or rough again).
+    pub fn with_roughness(&self, rough: bool) -> Surfaces {
+        Surfaces { rough, ..*self }
+    }
+
+    /// Rough (the Patir–Cheng/Wu–Zheng factors) or smooth.
+    pub fn rough(&self) -> bool {
+        self.rough
+    }
+
+    /// Combined RMS roughness σ [m].
+    pub fn sigma(&self) -> f64 {
+        self.sigma
+    }
+
+    /// RMS roughness of the journal and of the bore [m].
+    pub fn sigmas(&self) -> (f64, f64) {
+        (self.sigma_j, self.sigma_b)
+    }
+
+    /// Peklenik number γ.
+    pub fn gamma(&self) -> f64 {
+        self.gamma
     }
 
     /// All factors at film thickness h [m].
@@ -188,10 +279,21 @@ impl Surfaces {
             };
         }
         let hh = h / self.sigma;
+        let fits = &self.fits;
+        let phi_x = fits.pressure_x.eval(|row| pressure_row(row, hh));
+        let phi_z = if fits.pressure_z == fits.pressure_x {
+            phi_x
+        } else {
+            fits.pressure_z.eval(|row| pressure_row(row, hh))
+        };
+        let phi_s = match fits.shear_weight {
+            Some(w) => w * fits.shear.eval(|row| shear_row(row, hh)),
+            None => 0.0,
+        };
         Factors {
-            phi_x: phi_x(hh, self.gamma),
-            phi_z: phi_z(hh, self.gamma),
-            sigma_phi_s: self.sigma * phi_s(hh, self.gamma, self.sigma_j, self.sigma_b),
+            phi_x,
+            phi_z,
+            sigma_phi_s: self.sigma * phi_s,
             phi_c: contact_factor(hh),
             h_t: self.sigma * mean_gap(hh),
         }
@@ -212,8 +314,7 @@ impl Surfaces {
             // A smooth maximum, (h̄_T⁴ + h_min⁴)^¼: a kink here would make the load–deformation
             // map non-smooth (Anderson acceleration stalls at kinks); it differs from h̄_T by
             // < 0.1 % for H > 3 and by 1.5 % where h̄_T = 2 h_min.
-            let h_min = self.sigma * mean_gap(FLOW_H_MIN);
-            (f.h_t.powi(4) + h_min.powi(4)).sqrt().sqrt()
+            (f.h_t.powi(4) + self.fits.h_min4).sqrt().sqrt()
         } else {
             f.h_t
         }
@@ -278,26 +379,39 @@ mod tests {
         assert!((a / b - 1.0).abs() < 0.05, "{a} {b}");
     }
 
-    /// The factors at h are the functions of H = h/σ; smooth surfaces have none.
+    /// The factors at h are the functions of H = h/σ, bit for bit (the rows and weights that
+    /// `Surfaces::new` works out once are those the free functions work out per call), for γ
+    /// on a row of the tables, between rows (2, 0.5: both rows blended), at and beyond the
+    /// tables' ends, and H below the fits' clamps, on both sides of Φ_s's switch at H = 5 and in
+    /// the full film; without roughness of either surface φ_s is 0; smooth surfaces have none.
     #[test]
     fn surfaces_evaluate_the_factors_at_h_over_sigma() {
-        let sigma = (0.512e-6f64.powi(2) + 0.2e-6f64.powi(2)).sqrt();
-        let s = Surfaces {
-            rough: true,
-            sigma,
-            sigma_j: 0.512e-6,
-            sigma_b: 0.2e-6,
-            gamma: 3.0,
-        };
+        let (sj, sb): (f64, f64) = (0.512e-6, 0.2e-6);
+        let sigma = (sj * sj + sb * sb).sqrt();
+        for gamma in [1.0, 3.0, 2.0, 0.5, GAMMA_MIN, GAMMA_MAX, 0.01, 20.0] {
+            let s = Surfaces::new(true, sigma, sj, sb, gamma);
+            for hh in [-3.0, 0.3, 0.6, 0.9, 1.3, 4.999, 5.0, 5.001, 12.0, 80.0] {
+                let h = hh * sigma;
+                let hh = h / sigma;
+                let f = s.factors(h);
+                assert_eq!(f.phi_x, phi_x(hh, gamma), "γ {gamma} H {hh}");
+                assert_eq!(f.phi_z, phi_z(hh, gamma), "γ {gamma} H {hh}");
+                assert_eq!(f.sigma_phi_s, sigma * phi_s(hh, gamma, sj, sb));
+                assert_eq!(f.phi_c, contact_factor(hh));
+                assert_eq!(f.h_t, sigma * mean_gap(hh));
+                let h_min = sigma * mean_gap(FLOW_H_MIN);
+                let floor = (f.h_t.powi(4) + h_min.powi(4)).sqrt().sqrt();
+                assert_eq!(s.flow_thickness(&f), floor);
+            }
+        }
+        // Between rows the blend is of two different rows (the cases above test a blend).
+        assert_ne!(phi_x(1.3, 2.0), phi_x(1.3, 1.0));
+        assert_ne!(phi_x(1.3, 2.0), phi_x(1.3, 3.0));
+        let bare = Surfaces::new(true, sigma, 0.0, 0.0, 1.0);
+        assert_eq!(bare.factors(1.3e-6).sigma_phi_s, 0.0);
+        let s = Surfaces::new(true, sigma, sj, sb, 3.0);
         let h = 1.3e-6;
-        let hh = h / sigma;
-        let f = s.factors(h);
-        assert_eq!(f.phi_x, phi_x(hh, 3.0));
-        assert_eq!(f.phi_z, phi_z(hh, 3.0));
-        assert_eq!(f.sigma_phi_s, sigma * phi_s(hh, 3.0, 0.512e-6, 0.2e-6));
-        assert_eq!(f.phi_c, contact_factor(hh));
-        assert_eq!(f.h_t, sigma * mean_gap(hh));
-        let smooth = Surfaces { rough: false, ..s };
+        let smooth = s.with_roughness(false);
         let f = smooth.factors(h);
         assert_eq!(
             (f.phi_x, f.phi_z, f.sigma_phi_s, f.phi_c, f.h_t),
@@ -312,13 +426,7 @@ mod tests {
     #[test]
     fn flow_thickness_floor_is_a_smooth_maximum() {
         let sigma = 0.55e-6;
-        let s = Surfaces {
-            rough: true,
-            sigma,
-            sigma_j: 0.5e-6,
-            sigma_b: 0.229e-6,
-            gamma: 1.0,
-        };
+        let s = Surfaces::new(true, sigma, 0.5e-6, 0.229e-6, 1.0);
         let h_min = sigma * mean_gap(FLOW_H_MIN);
         for hh in [3.0, 4.0, 8.0] {
             let f = s.factors(hh * sigma);

@@ -364,13 +364,7 @@ fn upwind_weights_follow_the_contact_ratio() {
     use journal_bearing::reynolds::FlowFactors;
     use journal_bearing::roughness::Surfaces;
     let sigma = 0.55e-6;
-    let rough = Surfaces {
-        rough: true,
-        sigma,
-        sigma_j: 0.512e-6,
-        sigma_b: 0.2e-6,
-        gamma: 1.0,
-    };
+    let rough = Surfaces::new(true, sigma, 0.512e-6, 0.2e-6, 1.0);
     let hh = [-1.0, 0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 4.0];
     let h: Vec<f64> = hh.iter().map(|x| x * sigma).collect();
     let n = h.len();
@@ -384,10 +378,7 @@ fn upwind_weights_follow_the_contact_ratio() {
     }
     assert_eq!(&f.upwind[..3], &[1.0, 1.0, 1.0]);
     assert_eq!(&f.upwind[6..], &[0.0, 0.0]);
-    let smooth = Surfaces {
-        rough: false,
-        ..rough
-    };
+    let smooth = rough.with_roughness(false);
     let h: Vec<f64> = hh.iter().map(|x| (x.abs() + 0.5) * sigma).collect();
     f.assemble(&smooth, &h, &dhdt, &eta, 1.0, &mut flow)
         .unwrap();

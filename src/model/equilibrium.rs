@@ -145,8 +145,8 @@ const BACKTRACKS: usize = 30;
 /// with rough surfaces at least one σ (in contact, where p_c is steep and h_min may be ≤ 0).
 fn step_limit(core: &Core, h: &[f64]) -> f64 {
     let h_min = h.iter().cloned().fold(f64::INFINITY, f64::min);
-    if core.surfaces.rough {
-        (0.5 * h_min).max(core.surfaces.sigma)
+    if core.surfaces.rough() {
+        (0.5 * h_min).max(core.surfaces.sigma())
     } else {
         0.5 * h_min
     }
@@ -226,7 +226,7 @@ fn rigid_newton(
             return Ok(Some((pos, f)));
         }
         // The rough step's limit (the smooth one is taken in the log of the gap instead).
-        let limit = core.surfaces.rough.then(|| step_limit(core, &film.h));
+        let limit = core.surfaces.rough().then(|| step_limit(core, &film.h));
         let k = stiffness_of_last_solve(core, solver, jw, st, omega);
         let Some(step) = k.lu().solve(&nalgebra::Vector2::new(-r[0], -r[1])) else {
             return Ok(None);
@@ -237,7 +237,7 @@ fn rigid_newton(
         } else {
             pos = log_gap_step(pos, [step[0], step[1]], c);
         }
-        if pos[0].hypot(pos[1]) >= if core.surfaces.rough { 1.5 * c } else { c } {
+        if pos[0].hypot(pos[1]) >= if core.surfaces.rough() { 1.5 * c } else { c } {
             return Ok(None);
         }
     }
@@ -265,7 +265,7 @@ fn closed_form_start(
     // The journal sits rotated from the load line by φ in the direction of rotation (+θ).
     let load_angle = dir[1].atan2(dir[0]);
     let (mut e0, mut angle) = (eps_o.min(0.99) * c, load_angle + phi);
-    if core.surfaces.rough {
+    if core.surfaces.rough() {
         let e_c = contact_start(core, solver, st, load);
         if e_c < eps_o * c {
             e0 = e_c;
@@ -326,7 +326,7 @@ pub(crate) fn equilibrium(
         // The step may close the film by at most half its present minimum (one σ in contact,
         // where p_c is steep), then backtracking until the residual falls; a failed solve
         // (too far) backtracks like a rising residual.
-        let e_max = if core.surfaces.rough { 1.5 * c } else { c };
+        let e_max = if core.surfaces.rough() { 1.5 * c } else { c };
         let limit = step_limit(core, &solver.film.h);
         let found = backtrack(pos, [step[0], step[1]], limit, e_max, rn, |trial| {
             let ft = solver.evaluate(core, st, trial, [0.0; 2], omega).ok()?;
@@ -352,7 +352,7 @@ pub(crate) fn equilibrium(
             load,
             omega,
             residual: rn,
-            smooth: !core.surfaces.rough,
+            smooth: !core.surfaces.rough(),
         },
     ))
 }

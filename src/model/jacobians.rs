@@ -75,11 +75,11 @@ impl JacobianWork {
 /// ∂p_c/∂h per cell by central differences of the contact law (step 1e-4 σ; zero without
 /// roughness, where there is no asperity contact).
 pub(crate) fn contact_derivative(core: &Core, h: &[f64], dpc: &mut [f64]) {
-    if !core.surfaces.rough {
+    if !core.surfaces.rough() {
         dpc.iter_mut().for_each(|v| *v = 0.0);
         return;
     }
-    let d = 1e-4 * core.surfaces.sigma;
+    let d = 1e-4 * core.surfaces.sigma();
     for (dp, &hc) in dpc.iter_mut().zip(h) {
         *dp = (core.contact.pressure(hc + d) - core.contact.pressure(hc - d)) / (2.0 * d);
     }
@@ -529,7 +529,7 @@ mod tests {
         let fo = nalgebra::Vector2::from(f_omega);
         let fo_fd = nalgebra::Vector2::from(fd.f_omega);
         let eo = (fo - fo_fd).norm() / fo_fd.norm();
-        eprintln!("rough {} elastic {elastic}: K {ek:.2e}, D {ed:.2e}, dF/dω {eo:.2e}\nK {k} FD {}\nD {d} FD {}", m.core.surfaces.rough, fd.k, fd.d);
+        eprintln!("rough {} elastic {elastic}: K {ek:.2e}, D {ed:.2e}, dF/dω {eo:.2e}\nK {k} FD {}\nD {d} FD {}", m.core.surfaces.rough(), fd.k, fd.d);
         assert!(
             ek < tol,
             "stiffness: relative error {ek:.3e}\nexact {k}\nFD {}",
