@@ -69,7 +69,10 @@
 //! to the receiving row's diagonal, row diagonally dominant). Each step solves for the increment
 //! A ΔT = b − A Tⁿ (its right side is the power imbalance in W, so the solver tolerance is an
 //! energy tolerance) by BiCGSTAB preconditioned with ILU(0) on the same pattern
-//! ([`SOLVER_TOLERANCE`]); long steps (from [`TWO_LEVEL_STEP`], or after
+//! ([`SOLVER_TOLERANCE`]), both in the radial-line order (`Geom::line_order`: column by column,
+//! each the line of cells through shell and film, whose couplings across the thin layers are
+//! the strongest; measured on the coupled start-up, 36 × 8: a quarter of the iterations of the
+//! storage order); long steps (from [`TWO_LEVEL_STEP`], or after
 //! [`TWO_LEVEL_AFTER`] iterations of ILU(0) alone) with a two-level preconditioner, a coarse
 //! correction on aggregates of cells ([`AGGREGATE`]) before the ILU(0) (`krylov.rs`); no
 //! allocation after construction. If it does not converge within
@@ -284,6 +287,26 @@ const AGGREGATE: usize = 4;
 pub const TWO_LEVEL_STEP: f64 = 0.05;
 
 impl Geom {
+    /// The order the heat solve factorises and iterates the unknowns in: column by column of
+    /// the bore grid (θ fastest), each the radial line from the shell's outer layer through
+    /// the shell and the film to the journal-side film layer; then the journal and its surface
+    /// nodes as numbered. The radial couplings across the thin layers (a film layer of a
+    /// micrometre, a shell layer of millimetres against a cell millimetres to centimetres
+    /// wide) are the strongest by far; numbered consecutively, ILU(0) eliminates each line
+    /// exactly, where in the storage order (θ, then z, then layer) they lie n_θ·n_z apart and
+    /// its dropped fill is of their size.
+    fn line_order(&self) -> Vec<usize> {
+        let mut order = Vec::with_capacity(self.n);
+        for k in 0..self.nz {
+            for i in 0..self.nt {
+                order.extend((0..self.nrs).rev().map(|l| self.shell(i, k, l)));
+                order.extend((0..self.nf).rev().map(|m| self.film(i, k, m)));
+            }
+        }
+        order.extend(self.n_shell + self.n_film..self.n);
+        order
+    }
+
     /// Aggregate of each unknown for the two-level preconditioner ([`AGGREGATE`]).
     fn aggregates(&self) -> Vec<usize> {
         let (nt, nz) = (self.nt, self.nz);
@@ -918,7 +941,7 @@ impl ThermalModel {
                 .expect("entry in pattern")
         };
         let slots = pairs.iter().map(|&(r, c)| pos(r, c)).collect();
-        let mut krylov = Krylov::new(&row_ptr, &col_idx)?;
+        let mut krylov = Krylov::with_order(&row_ptr, &col_idx, &g.line_order())?;
         krylov.set_aggregates(g.aggregates())?;
         let n = g.n;
         let nnz = col_idx.len();
@@ -1337,6 +1360,24 @@ impl ThermalModel {
     /// result is the same to the solver tolerance either way.
     pub fn set_two_level(&mut self, on: bool) {
         self.krylov.two_level = on;
+    }
+
+    /// The heat solve's unknowns factorised and iterated in the radial-line order (on, the
+    /// default: see `Geom::line_order`) or in their storage order (ILU(0) then drops the fill
+    /// of the radial couplings: several times the iterations); the result is the same to the
+    /// solver tolerance either way. Rebuilds the iterative solver (allocates: a set-up call,
+    /// not one for between steps); the two-level switch is kept.
+    pub fn set_line_order(&mut self, on: bool) -> Result<(), String> {
+        let (rp, ci) = (&self.row_ptr, &self.col_idx);
+        let mut krylov = if on {
+            Krylov::with_order(rp, ci, &self.g.line_order())?
+        } else {
+            Krylov::new(rp, ci)?
+        };
+        krylov.set_aggregates(self.g.aggregates())?;
+        krylov.two_level = self.krylov.two_level;
+        self.krylov = krylov;
+        Ok(())
     }
 
     /// Linear-solver statistics.
@@ -2005,6 +2046,78 @@ mod tests {
     /// solve stops at 1e-12 of the step's power imbalance, so the two agree to that order of
     /// the step's temperature change, times the step matrix's conditioning: measured 1.3e-13
     /// and 1.5e-13, bound 1e-10.
+    /// The radial-line order of the heat solve (`Geom::line_order`) against the storage
+    /// order, on steps of 0.1 ms and 1 ms (the start-up's heat steps are of that length) of a
+    /// varied, sheared film with contact heat, thin in places (h from 0.03 C to 1.97 C), on
+    /// the 72 × 12 grid with the default layers: the same temperatures to the solver tolerance
+    /// (both stop at 1e-12 of the step's power imbalance: measured 1.0e-13 and 1.3e-13 of the
+    /// step's change, bound 1e-10 as for the direct LU below) in a fraction of the iterations
+    /// (measured 4 against 10 and 6 against 12; bound 0.6 of the storage order's; on the
+    /// coupled start-up the ratio is larger, see `the_coupled_heat_solves_stop_at_their_own_tolerance`).
+    #[test]
+    fn the_radial_line_order_cuts_the_heat_solves_iterations() {
+        let p = Params {
+            n_theta: 72,
+            n_z: 12,
+            ..Params::default()
+        };
+        let g = Grid::new(p.n_theta, p.n_z, p.bearing_radius, p.bearing_width);
+        let mut line = ThermalModel::new(&p, &g).unwrap();
+        let mut storage = ThermalModel::new(&p, &g).unwrap();
+        storage.set_line_order(false).unwrap();
+        let mut varied = VariedFilm::new(&p, &g, 3.0);
+        varied.h = (0..g.len())
+            .map(|c| p.clearance * (1.0 + 0.97 * phase(&g, c).sin()))
+            .collect();
+        varied.q_contact = (0..g.len())
+            .map(|c| 1e5 * (1.0 + phase(&g, c).cos()))
+            .collect();
+        let film = varied.input();
+        let (mut sl, mut ss) = (line.initial_state(), storage.initial_state());
+        let all = |s: &ThermalState| -> Vec<f64> {
+            s.shell
+                .iter()
+                .chain(&s.film)
+                .chain(&s.journal)
+                .copied()
+                .collect()
+        };
+        for dt in [1e-4, 1e-3] {
+            let before = sl.clone();
+            line.step(&mut sl, &film, dt).unwrap();
+            storage.step(&mut ss, &film, dt).unwrap();
+            let (il, is) = (line.solver_stats(), storage.solver_stats());
+            eprintln!(
+                "dt {dt:e}: {} iterations in line order, {} in storage order",
+                il.last_iterations, is.last_iterations
+            );
+            assert_eq!((il.lu_fallbacks, is.lu_fallbacks), (0, 0));
+            assert!(
+                10 * il.last_iterations <= 6 * is.last_iterations,
+                "dt {dt:e}: {il:?} vs {is:?}"
+            );
+            let (tl, ts, t0) = (all(&sl), all(&ss), all(&before));
+            let largest = |x: &[f64], y: &[f64]| {
+                x.iter()
+                    .zip(y)
+                    .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()))
+            };
+            let (change, diff) = (largest(&tl, &t0), largest(&tl, &ts));
+            assert!(
+                change > 1e-4,
+                "dt {dt:e}: the film heats by {change} K only"
+            );
+            assert!(
+                diff <= 1e-10 * change,
+                "dt {dt:e}: the orders differ by {diff:e} K (change {change} K)"
+            );
+            eprintln!(
+                "dt {dt:e}: change {change:.4} K, orders differ by {:.1e} of it",
+                diff / change
+            );
+        }
+    }
+
     #[test]
     fn a_step_bicgstab_does_not_solve_falls_back_to_the_lu() {
         let (p, g, mut iterative) = model();

@@ -424,7 +424,7 @@ mod tests {
     }
 
     /// The coupled model's heat solves stop at HEAT_SOLVE_TOLERANCE (1e-9), not at the
-    /// standalone model's 1e-12: fewer iterations (measured here 404 against 538), and the
+    /// standalone model's 1e-12: fewer iterations (measured here 91 against 126), and the
     /// same start-up to far below its own tolerances: the peak temperature within 1e-6 K
     /// (thermal_atol is 2e-3 K), the contact force within 1e-6 of the load, the journal
     /// within 1e-6 of the clearance.
@@ -433,7 +433,8 @@ mod tests {
         let (it_loose, o_loose) = heat_up(None);
         let (it_tight, o_tight) = heat_up(Some(crate::thermal::SOLVER_TOLERANCE));
         eprintln!("BiCGSTAB iterations: {it_loose} at 1e-9, {it_tight} at 1e-12");
-        // The counts are sums over the run's heat solves (measured 404 and 538): a count that
+        // The counts are sums over the run's heat solves (measured 91 and 126; 392 and 528 in
+        // the storage order, before the radial-line order of the heat solve): a count that
         // stayed 0 would make the comparison vacuous.
         assert!(it_loose >= 50, "{it_loose}");
         assert!(10 * it_loose <= 8 * it_tight, "{it_loose} vs {it_tight}");

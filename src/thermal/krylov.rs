@@ -144,6 +144,8 @@ pub struct Krylov {
     col_idx: Vec<usize>,
     diag: Vec<usize>,
     ilu: Vec<f64>,
+    /// 1/U_ii: the backward pass multiplies (a division's latency is on its chain of rows).
+    inv_diag: Vec<f64>,
     marker: Vec<usize>,
     r: Vec<f64>,
     r0: Vec<f64>,
@@ -154,6 +156,8 @@ pub struct Krylov {
     y: Vec<f64>,
     z: Vec<f64>,
     coarse: Option<Coarse>,
+    /// The order the unknowns are factorised and iterated in, when it is not the caller's.
+    reorder: Option<Reorder>,
     /// Switch to the two-level preconditioner after [`TWO_LEVEL_AFTER`] iterations (when
     /// aggregates are set); off: ILU(0) alone throughout.
     pub two_level: bool,
@@ -170,7 +174,68 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
+/// A symmetric permutation P A Pᵀ of the caller's system: the order its unknowns are
+/// factorised and iterated in, the permuted values and the permuted right side and iterate.
+struct Reorder {
+    /// order[new] = the caller's index of unknown `new`.
+    order: Vec<usize>,
+    /// map[q] = the position in the permuted pattern of the caller's entry q.
+    map: Vec<usize>,
+    a: Vec<f64>,
+    b: Vec<f64>,
+    x: Vec<f64>,
+}
+
 impl Krylov {
+    /// As [`Krylov::new`], the unknowns factorised and iterated in the order `order` (order[j]:
+    /// the caller's index of the j-th unknown; a permutation), the caller's vectors and values
+    /// kept in its own order. ILU(0) drops the fill of eliminating an unknown from the rows
+    /// numbered after it, so its quality depends on the order; one that numbers strongly
+    /// coupled unknowns consecutively (the cells of a line across thin layers) keeps that
+    /// line's elimination exact.
+    pub fn with_order(
+        row_ptr: &[usize],
+        col_idx: &[usize],
+        order: &[usize],
+    ) -> Result<Krylov, String> {
+        let n = row_ptr.len() - 1;
+        let mut new_of = vec![usize::MAX; n];
+        if order.len() != n {
+            return Err(format!("ordering of {} unknowns for {n}", order.len()));
+        }
+        for (j, &i) in order.iter().enumerate() {
+            if i >= n || new_of[i] != usize::MAX {
+                return Err(format!("ordering: unknown {i} out of range or repeated"));
+            }
+            new_of[i] = j;
+        }
+        // Row j of P A Pᵀ is row order[j] of A, its columns renumbered and sorted.
+        let mut rp = Vec::with_capacity(n + 1);
+        let mut ci = Vec::with_capacity(col_idx.len());
+        let mut map = vec![0; col_idx.len()];
+        let mut row: Vec<(usize, usize)> = Vec::new();
+        rp.push(0);
+        for &i in order {
+            row.clear();
+            row.extend((row_ptr[i]..row_ptr[i + 1]).map(|q| (new_of[col_idx[q]], q)));
+            row.sort_unstable();
+            for &(c, q) in &row {
+                map[q] = ci.len();
+                ci.push(c);
+            }
+            rp.push(ci.len());
+        }
+        let mut k = Krylov::new(&rp, &ci)?;
+        k.reorder = Some(Reorder {
+            order: order.to_vec(),
+            map,
+            a: vec![0.0; col_idx.len()],
+            b: vec![0.0; n],
+            x: vec![0.0; n],
+        });
+        Ok(k)
+    }
+
     /// For the compressed-row pattern (row_ptr, col_idx), columns sorted within each row.
     pub fn new(row_ptr: &[usize], col_idx: &[usize]) -> Result<Krylov, String> {
         let n = row_ptr.len() - 1;
@@ -189,6 +254,7 @@ impl Krylov {
             col_idx: col_idx.to_vec(),
             diag,
             ilu: vec![0.0; col_idx.len()],
+            inv_diag: z(),
             marker: vec![usize::MAX; n],
             r: z(),
             r0: z(),
@@ -199,6 +265,7 @@ impl Krylov {
             y: z(),
             z: z(),
             coarse: None,
+            reorder: None,
             two_level: true,
             iterations: 0,
             two_level_iterations: 0,
@@ -216,6 +283,10 @@ impl Krylov {
                 self.n
             ));
         }
+        let agg = match &self.reorder {
+            Some(r) => r.order.iter().map(|&i| agg[i]).collect(),
+            None => agg,
+        };
         self.coarse = Some(Coarse::new(agg)?);
         Ok(())
     }
@@ -225,7 +296,15 @@ impl Krylov {
         if let Some(c) = self.coarse.as_mut() {
             c.ready = false;
         }
-        self.ilu.copy_from_slice(a);
+        match self.reorder.as_mut() {
+            Some(r) => {
+                for (&q, &v) in r.map.iter().zip(a) {
+                    r.a[q] = v;
+                }
+                self.ilu.copy_from_slice(&r.a);
+            }
+            None => self.ilu.copy_from_slice(a),
+        }
         let (rp, ci) = (&self.row_ptr, &self.col_idx);
         for i in 0..self.n {
             let (lo, hi) = (rp[i], rp[i + 1]);
@@ -250,14 +329,27 @@ impl Krylov {
             }
             let d = self.ilu[self.diag[i]];
             if !(d.is_finite() && d != 0.0) {
-                return Err(format!("ILU(0): pivot {d} at row {i}"));
+                // The row as the caller numbers it.
+                let row = self.reorder.as_ref().map_or(i, |r| r.order[i]);
+                return Err(format!("ILU(0): pivot {d} at row {row}"));
             }
+            self.inv_diag[i] = 1.0 / d;
         }
         Ok(())
     }
 
-    /// out = M⁻¹ x (in place on `out`, which holds x on entry).
-    fn precondition(ilu: &[f64], rp: &[usize], ci: &[usize], diag: &[usize], x: &mut [f64]) {
+    /// x ← (LU)⁻¹ x in place. Each row's unknown waits for the row solved just before it (the
+    /// neighbour next in the numbering), so that one enters each row's sum last: the forward
+    /// pass's columns ascend to it, the backward pass runs its columns from the far end down
+    /// to it; and the backward pass multiplies by 1/U_ii.
+    fn precondition(
+        ilu: &[f64],
+        inv_diag: &[f64],
+        rp: &[usize],
+        ci: &[usize],
+        diag: &[usize],
+        x: &mut [f64],
+    ) {
         let n = x.len();
         for i in 0..n {
             let mut s = x[i];
@@ -268,10 +360,10 @@ impl Krylov {
         }
         for i in (0..n).rev() {
             let mut s = x[i];
-            for q in diag[i] + 1..rp[i + 1] {
+            for q in (diag[i] + 1..rp[i + 1]).rev() {
                 s -= ilu[q] * x[ci[q]];
             }
-            x[i] = s / ilu[diag[i]];
+            x[i] = s * inv_diag[i];
         }
     }
 
@@ -285,6 +377,7 @@ impl Krylov {
     #[allow(clippy::too_many_arguments)]
     fn apply(
         ilu: &[f64],
+        inv_diag: &[f64],
         rp: &[usize],
         ci: &[usize],
         diag: &[usize],
@@ -293,14 +386,14 @@ impl Krylov {
         x: &mut [f64],
     ) {
         match coarse {
-            None => Self::precondition(ilu, rp, ci, diag, x),
+            None => Self::precondition(ilu, inv_diag, rp, ci, diag, x),
             Some(c) => {
                 c.correction(x);
                 Self::matvec(a, rp, ci, &c.e, &mut c.w);
                 for (x, w) in x.iter_mut().zip(&c.w) {
                     *x -= w;
                 }
-                Self::precondition(ilu, rp, ci, diag, x);
+                Self::precondition(ilu, inv_diag, rp, ci, diag, x);
                 for (x, e) in x.iter_mut().zip(&c.e) {
                     *x += e;
                 }
@@ -308,9 +401,35 @@ impl Krylov {
         }
     }
 
-    /// Solves A x = b (x: initial guess on entry, solution on exit) to ‖b − Ax‖ ≤ tol·‖b‖.
+    /// Solves A x = b (x: initial guess on entry, solution on exit) to ‖b − Ax‖ ≤ tol·‖b‖,
+    /// A the matrix of the last [`Krylov::factorize`] (its values `a`, in the caller's order).
     /// Returns Err with the iteration count and the residual reached if it does not converge.
     pub fn solve(
+        &mut self,
+        a: &[f64],
+        b: &[f64],
+        x: &mut [f64],
+        tol: f64,
+        max_iter: usize,
+        long_step: bool,
+    ) -> Result<(), String> {
+        let Some(mut r) = self.reorder.take() else {
+            return self.solve_in_order(a, b, x, tol, max_iter, long_step);
+        };
+        for (j, &i) in r.order.iter().enumerate() {
+            r.b[j] = b[i];
+            r.x[j] = x[i];
+        }
+        let out = self.solve_in_order(&r.a, &r.b, &mut r.x, tol, max_iter, long_step);
+        for (j, &i) in r.order.iter().enumerate() {
+            x[i] = r.x[j];
+        }
+        self.reorder = Some(r);
+        out
+    }
+
+    /// [`Krylov::solve`] in the factorisation's own order.
+    fn solve_in_order(
         &mut self,
         a: &[f64],
         b: &[f64],
@@ -403,7 +522,16 @@ impl Krylov {
             } else {
                 None
             };
-            Self::apply(&self.ilu, rp, ci, &self.diag, a, c, &mut self.y);
+            Self::apply(
+                &self.ilu,
+                &self.inv_diag,
+                rp,
+                ci,
+                &self.diag,
+                a,
+                c,
+                &mut self.y,
+            );
             Self::matvec(a, rp, ci, &self.y, &mut self.v);
             let r0v = dot(&self.r0, &self.v);
             if r0v == 0.0 {
@@ -428,7 +556,16 @@ impl Krylov {
             } else {
                 None
             };
-            Self::apply(&self.ilu, rp, ci, &self.diag, a, c, &mut self.z);
+            Self::apply(
+                &self.ilu,
+                &self.inv_diag,
+                rp,
+                ci,
+                &self.diag,
+                a,
+                c,
+                &mut self.z,
+            );
             Self::matvec(a, rp, ci, &self.z, &mut self.t);
             let tt = dot(&self.t, &self.t);
             omega = if tt > 0.0 {
@@ -532,6 +669,16 @@ mod tests {
             }
         }
         assert!(fill >= n, "{fill} fill entries dropped");
+        // The preconditioner inverts L U: applied to L U y it gives y back (round-off of two
+        // triangular solves of a 36-unknown, diagonally dominant factor: 1e-13).
+        let y: Vec<f64> = (0..n).map(|i| 1.0 + (0.9 * i as f64).sin()).collect();
+        let mut x: Vec<f64> = (0..n)
+            .map(|i| (0..n).map(|j| lu(i, j) * y[j]).sum())
+            .collect();
+        Krylov::precondition(&k.ilu, &k.inv_diag, &rp, &ci, &k.diag, &mut x);
+        for i in 0..n {
+            assert!((x[i] - y[i]).abs() < 1e-13, "row {i}: {} vs {}", x[i], y[i]);
+        }
         let fresh = k.ilu.clone();
         // The first row's pivot is its diagonal; a NaN or infinite one makes the pivot so.
         for (row, bad) in [(0, 0.0), (n / 2, f64::NAN), (n - 1, f64::INFINITY)] {
@@ -743,6 +890,87 @@ mod tests {
 
     /// 1-D upwind advection–diffusion (an M-matrix): the solve reaches its tolerance 1e-12 and
     /// reproduces the manufactured solution to 1e-9 (the condition number is ~1e3).
+    /// A solver built with an order factorises and iterates P A Pᵀ and gives the caller's x in
+    /// the caller's order: on an anisotropic 2D problem (couplings 1000 times stronger along
+    /// j), numbered j fastest, the solution is within 1e-9 of the exact one (tolerance 1e-12
+    /// of ‖b‖), with ILU(0) alone and with the two-level form from the first iteration, whose
+    /// aggregates are permuted with the unknowns; an order that is not a permutation is
+    /// refused. (What an order saves depends on the matrix: here nothing, as ILU(0) of a
+    /// five-point stencil drops only products of a strong and a weak coupling; on the heat
+    /// model's matrix see `the_radial_line_order_cuts_the_heat_solves_iterations`.)
+    #[test]
+    fn a_solver_with_an_order_solves_the_callers_system() {
+        let n: usize = 24;
+        let (mut rp, mut ci, mut a) = (vec![0], Vec::new(), Vec::new());
+        for j in 0..n {
+            for i in 0..n {
+                let mut row = vec![(i + n * j, 2.0 + 2000.0 + 1e-2)];
+                for (ok, col, v) in [
+                    (i > 0, (i + n * j).wrapping_sub(1), -1.0),
+                    (i + 1 < n, i + 1 + n * j, -1.0),
+                    (j > 0, (i + n * j).wrapping_sub(n), -1000.0),
+                    (j + 1 < n, i + n * (j + 1), -1000.0),
+                ] {
+                    if ok {
+                        row.push((col, v));
+                    }
+                }
+                row.sort_by_key(|e| e.0);
+                for (col, v) in row {
+                    ci.push(col);
+                    a.push(v);
+                }
+                rp.push(ci.len());
+            }
+        }
+        let order: Vec<usize> = (0..n * n).map(|q| q / n + n * (q % n)).collect();
+        let xs: Vec<f64> = (0..n * n).map(|q| (q as f64 * 0.37).sin()).collect();
+        let mut b = vec![0.0; n * n];
+        Krylov::matvec(&a, &rp, &ci, &xs, &mut b);
+        let agg: Vec<usize> = (0..n * n)
+            .map(|q| (q % n) / 4 + 6 * ((q / n) / 4))
+            .collect();
+        for (s, two_level) in [(0, false), (1, false), (1, true)] {
+            let mut k = if s == 0 {
+                Krylov::new(&rp, &ci)
+            } else {
+                Krylov::with_order(&rp, &ci, &order)
+            }
+            .unwrap();
+            k.set_aggregates(agg.clone()).unwrap();
+            k.two_level = two_level;
+            k.factorize(&a).unwrap();
+            let mut x = vec![0.0; n * n];
+            k.solve(&a, &b, &mut x, 1e-12, 500, two_level).unwrap();
+            assert_eq!(k.two_level_iterations > 0, two_level);
+            for q in 0..n * n {
+                assert!((x[q] - xs[q]).abs() < 1e-9, "order {s}, unknown {q}");
+            }
+        }
+        let mut k = Krylov::with_order(&rp, &ci, &order).unwrap();
+        let agg: Vec<usize> = (0..n * n).map(|q| q % 3).collect();
+        k.set_aggregates(agg.clone()).unwrap();
+        let permuted = &k.coarse.as_ref().unwrap().agg;
+        assert!((0..n * n).all(|j| permuted[j] == agg[order[j]]));
+        assert_ne!(permuted, &agg);
+        let mut bad = order.clone();
+        bad[1] = bad[0];
+        for o in [&order[1..], &bad[..]] {
+            assert!(Krylov::with_order(&rp, &ci, o).is_err());
+        }
+        bad[1] = n * n;
+        assert!(Krylov::with_order(&rp, &ci, &bad).is_err());
+        // A refused pivot is reported at the caller's row (a NaN diagonal: the first pivot it
+        // spoils is its own row's, as the rows before it in any order do not read it).
+        let mut k = Krylov::with_order(&rp, &ci, &order).unwrap();
+        let mut bad_a = a.clone();
+        let row = 5 * n + 3;
+        let q = (rp[row]..rp[row + 1]).find(|&q| ci[q] == row).unwrap();
+        bad_a[q] = f64::NAN;
+        let e = k.factorize(&bad_a).unwrap_err();
+        assert!(e.contains(&format!("pivot NaN at row {row}")), "{e}");
+    }
+
     #[test]
     fn advection_diffusion_converges() {
         let n = 200;
