@@ -274,13 +274,14 @@ struct Geom {
 /// Cells per aggregate of the two-level preconditioner along θ and z: blocks of 4 × 4 columns
 /// (all shell and film layers of those columns in one aggregate), the journal by blocks of 4
 /// rows (all its radial layers, with the journal-surface nodes of those rows). Measured on a
-/// long step (0.36 s) at the default grid: 57 iterations with ILU(0) alone, 17 with these
+/// long step (0.36 s) at the default grid, in the storage order: 57 iterations with ILU(0) alone, 17 with these
 /// aggregates (222 of them), 22 with 8 × 4, 16 with 2 × 2 (876 aggregates: a dearer dense LU).
 const AGGREGATE: usize = 4;
 
 /// Steps at least this long [s] use the two-level preconditioner from their first iteration;
 /// shorter ones start with ILU(0) alone and switch after [`krylov::TWO_LEVEL_AFTER`]
-/// iterations. Measured at the default grid (iterations to 1e-9 from a zero start, ILU(0) alone
+/// iterations. Measured at the default grid in the storage order, before the radial-line
+/// order, and not re-measured since (iterations to 1e-9 from a zero start, ILU(0) alone
 /// → two-level throughout): 15 → 10 at 15 ms, 22 → 11 at 40 ms, 57 → 17 at 0.36 s; a two-level
 /// iteration costs about 1.5 ILU(0) iterations, so the two break even near 15–40 ms. Only the
 /// work depends on it: the result is the same to the solver tolerance.

@@ -11,8 +11,9 @@
 //!
 //! At long steps (tens of ms and more: the heat-up after a start-up) ILU(0) alone is slow:
 //! the error that survives it is smooth over many cells, and the iteration count grows with the
-//! step (measured at the default grid, 144 × 24: 10 iterations to 1e-9 at a 0.4 ms step, 22 at
-//! 40 ms, 57 at 0.36 s). A two-level preconditioner removes that part: a coarse correction by
+//! step (measured at the default grid, 144 × 24, in the thermal model's storage order, before
+//! it was solved in its radial-line order, [`Krylov::with_order`]: 10 iterations to 1e-9 at a
+//! 0.4 ms step, 22 at 40 ms, 57 at 0.36 s). A two-level preconditioner removes that part: a coarse correction by
 //! aggregation (each unknown belongs to one aggregate, a block of neighbouring cells; the
 //! coarse matrix is A_c = Rᵀ A R with R the aggregates' indicator vectors, solved by a dense
 //! LU) followed by ILU(0) on the residual it leaves (multiplicative: M⁻¹r = e + ILU⁻¹(r − A e),
@@ -29,7 +30,8 @@
 #![allow(clippy::needless_range_loop)]
 
 /// Iterations of ILU(0) alone after which a solve switches to the two-level preconditioner.
-/// Above the 9–12 iterations the default grid's start-up steps need (so those are unchanged);
+/// Above the 9–12 iterations the default grid's start-up steps needed in the storage order
+/// (3–6 in the radial-line order; so those are unchanged);
 /// by 12 iterations ILU(0) alone has reduced the residual of a long step by about 1e-2, and
 /// the two-level form (about 1.5 times the work per iteration) converges in some 15 more.
 pub const TWO_LEVEL_AFTER: usize = 12;
