@@ -2047,6 +2047,23 @@ mod tests {
     /// solve stops at 1e-12 of the step's power imbalance, so the two agree to that order of
     /// the step's temperature change, times the step matrix's conditioning: measured 1.3e-13
     /// and 1.5e-13, bound 1e-10.
+    /// Every temperature of a state: shell, film, journal.
+    fn every_temperature(s: &ThermalState) -> Vec<f64> {
+        s.shell
+            .iter()
+            .chain(&s.film)
+            .chain(&s.journal)
+            .copied()
+            .collect()
+    }
+
+    /// max |x − y| over the entries.
+    fn largest_difference(x: &[f64], y: &[f64]) -> f64 {
+        x.iter()
+            .zip(y)
+            .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()))
+    }
+
     /// The radial-line order of the heat solve (`Geom::line_order`) against the storage
     /// order, on steps of 0.1 ms and 1 ms (the start-up's heat steps are of that length) of a
     /// varied, sheared film with contact heat, thin in places (h from 0.03 C to 1.97 C), on
@@ -2075,14 +2092,6 @@ mod tests {
             .collect();
         let film = varied.input();
         let (mut sl, mut ss) = (line.initial_state(), storage.initial_state());
-        let all = |s: &ThermalState| -> Vec<f64> {
-            s.shell
-                .iter()
-                .chain(&s.film)
-                .chain(&s.journal)
-                .copied()
-                .collect()
-        };
         for dt in [1e-4, 1e-3] {
             let before = sl.clone();
             line.step(&mut sl, &film, dt).unwrap();
@@ -2097,13 +2106,12 @@ mod tests {
                 10 * il.last_iterations <= 6 * is.last_iterations,
                 "dt {dt:e}: {il:?} vs {is:?}"
             );
-            let (tl, ts, t0) = (all(&sl), all(&ss), all(&before));
-            let largest = |x: &[f64], y: &[f64]| {
-                x.iter()
-                    .zip(y)
-                    .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()))
-            };
-            let (change, diff) = (largest(&tl, &t0), largest(&tl, &ts));
+            let (tl, ts, t0) = (
+                every_temperature(&sl),
+                every_temperature(&ss),
+                every_temperature(&before),
+            );
+            let (change, diff) = (largest_difference(&tl, &t0), largest_difference(&tl, &ts));
             assert!(
                 change > 1e-4,
                 "dt {dt:e}: the film heats by {change} K only"
@@ -2139,21 +2147,12 @@ mod tests {
             assert!(it.last_residual <= SOLVER_TOLERANCE, "{it:?}");
             assert_eq!((di.steps, di.lu_fallbacks), (step, step));
             assert!(di.last_residual.is_nan(), "{di:?}");
-            let all = |s: &ThermalState| -> Vec<f64> {
-                s.shell
-                    .iter()
-                    .chain(&s.film)
-                    .chain(&s.journal)
-                    .copied()
-                    .collect()
-            };
-            let (ti, td, t0) = (all(&si), all(&sd), all(&before));
-            let largest = |x: &[f64], y: &[f64]| {
-                x.iter()
-                    .zip(y)
-                    .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()))
-            };
-            let (change, diff) = (largest(&ti, &t0), largest(&ti, &td));
+            let (ti, td, t0) = (
+                every_temperature(&si),
+                every_temperature(&sd),
+                every_temperature(&before),
+            );
+            let (change, diff) = (largest_difference(&ti, &t0), largest_difference(&ti, &td));
             assert!(
                 change > 1e-3,
                 "step {step}: the film heats by {change} K only"
