@@ -256,16 +256,6 @@ impl Surfaces {
         self.sigma
     }
 
-    /// RMS roughness of the journal and of the bore [m].
-    pub fn sigmas(&self) -> (f64, f64) {
-        (self.sigma_j, self.sigma_b)
-    }
-
-    /// Peklenik number γ.
-    pub fn gamma(&self) -> f64 {
-        self.gamma
-    }
-
     /// All factors at film thickness h [m].
     #[inline]
     pub fn factors(&self, h: f64) -> Factors {
