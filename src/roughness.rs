@@ -198,12 +198,12 @@ pub struct Surfaces {
 }
 
 /// What [`Surfaces::factors`] and [`Surfaces::flow_thickness`] need of the parameters: the
-/// table rows of φ_x, φ_z (the same as φ_x's for γ = 1, evaluated once then) and Φ_s, the
+/// table rows of φ_x, φ_z (None where they are φ_x's, as for γ = 1: φ_x's value serves) and Φ_s, the
 /// surfaces' weight of Φ_s in φ_s, and the fourth power of the flow-thickness floor.
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Fits {
     pressure_x: GammaRows<PressureRow>,
-    pressure_z: GammaRows<PressureRow>,
+    pressure_z: Option<GammaRows<PressureRow>>,
     shear: GammaRows<ShearRow>,
     shear_weight: Option<f64>,
     h_min4: f64,
@@ -214,6 +214,7 @@ impl Surfaces {
     /// `sigma_b`) and Peklenik number `gamma`; `rough` false: smooth (the factors all 1).
     pub fn new(rough: bool, sigma: f64, sigma_j: f64, sigma_b: f64, gamma: f64) -> Surfaces {
         let h_min = sigma * mean_gap(FLOW_H_MIN);
+        let (pressure_x, pressure_z) = (pressure_rows(gamma), pressure_rows(1.0 / gamma));
         Surfaces {
             rough,
             sigma,
@@ -221,8 +222,8 @@ impl Surfaces {
             sigma_b,
             gamma,
             fits: Fits {
-                pressure_x: pressure_rows(gamma),
-                pressure_z: pressure_rows(1.0 / gamma),
+                pressure_x,
+                pressure_z: (pressure_z != pressure_x).then_some(pressure_z),
                 shear: shear_rows(gamma),
                 shear_weight: shear_weight(sigma_j, sigma_b),
                 h_min4: h_min.powi(4),
@@ -271,10 +272,9 @@ impl Surfaces {
         let hh = h / self.sigma;
         let fits = &self.fits;
         let phi_x = fits.pressure_x.eval(|row| pressure_row(row, hh));
-        let phi_z = if fits.pressure_z == fits.pressure_x {
-            phi_x
-        } else {
-            fits.pressure_z.eval(|row| pressure_row(row, hh))
+        let phi_z = match &fits.pressure_z {
+            Some(rows) => rows.eval(|row| pressure_row(row, hh)),
+            None => phi_x,
         };
         let phi_s = match fits.shear_weight {
             Some(w) => w * fits.shear.eval(|row| shear_row(row, hh)),

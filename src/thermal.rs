@@ -308,6 +308,18 @@ impl Geom {
         order
     }
 
+    /// The heat solve's iterative solver for the pattern (rp, ci): in the radial-line order
+    /// (`line`) or the storage order, with the two-level preconditioner's aggregates.
+    fn iterative_solver(&self, rp: &[usize], ci: &[usize], line: bool) -> Result<Krylov, String> {
+        let mut krylov = if line {
+            Krylov::with_order(rp, ci, &self.line_order())?
+        } else {
+            Krylov::new(rp, ci)?
+        };
+        krylov.set_aggregates(self.aggregates())?;
+        Ok(krylov)
+    }
+
     /// Aggregate of each unknown for the two-level preconditioner ([`AGGREGATE`]).
     fn aggregates(&self) -> Vec<usize> {
         let (nt, nz) = (self.nt, self.nz);
@@ -942,8 +954,7 @@ impl ThermalModel {
                 .expect("entry in pattern")
         };
         let slots = pairs.iter().map(|&(r, c)| pos(r, c)).collect();
-        let mut krylov = Krylov::with_order(&row_ptr, &col_idx, &g.line_order())?;
-        krylov.set_aggregates(g.aggregates())?;
+        let krylov = g.iterative_solver(&row_ptr, &col_idx, true)?;
         let n = g.n;
         let nnz = col_idx.len();
         let mut model = ThermalModel {
@@ -1369,13 +1380,7 @@ impl ThermalModel {
     /// solver tolerance either way. Rebuilds the iterative solver (allocates: a set-up call,
     /// not one for between steps); the two-level switch is kept.
     pub fn set_line_order(&mut self, on: bool) -> Result<(), String> {
-        let (rp, ci) = (&self.row_ptr, &self.col_idx);
-        let mut krylov = if on {
-            Krylov::with_order(rp, ci, &self.g.line_order())?
-        } else {
-            Krylov::new(rp, ci)?
-        };
-        krylov.set_aggregates(self.g.aggregates())?;
+        let mut krylov = self.g.iterative_solver(&self.row_ptr, &self.col_idx, on)?;
         krylov.two_level = self.krylov.two_level;
         self.krylov = krylov;
         Ok(())
