@@ -148,8 +148,22 @@ fn shear_weight(sigma_j: f64, sigma_b: f64) -> Option<f64> {
     (s2 != 0.0).then(|| (sigma_j * sigma_j - sigma_b * sigma_b) / s2)
 }
 
+/// From this H on, Φ(H) is 1 and the mean gap H Φ(H) + φ(H) is H to the last bit: erf(H/√2)
+/// rounds to 1 from H ≈ 8.3 on, and φ(H) < 8e-23 is below half an ulp of H. [`normal_cdf`]
+/// and [`mean_gap`] return those values there without the special functions, whose
+/// underflowing exponentials (φ(H) for H > 38.6, the film at most cells) take libm's slow
+/// path; the results are the formulas' own (a test compares them bit for bit).
+const FULL_FILM_H: f64 = 10.0;
+
 /// Standard normal CDF ½[1 + erf(H/√2)].
 pub fn normal_cdf(h: f64) -> f64 {
+    if h >= FULL_FILM_H {
+        return 1.0;
+    }
+    normal_cdf_formula(h)
+}
+
+fn normal_cdf_formula(h: f64) -> f64 {
     0.5 * (1.0 + libm::erf(h / std::f64::consts::SQRT_2))
 }
 
@@ -167,6 +181,13 @@ pub fn contact_factor(h: f64) -> f64 {
 /// underflows to 0. (An asymptotic series φ(H)/H² (1 − 3/H² + …) for H < −8, used before, was
 /// less accurate everywhere there: 5e-5 relative at H = −8.)
 pub fn mean_gap(h: f64) -> f64 {
+    if h >= FULL_FILM_H {
+        return h;
+    }
+    mean_gap_formula(h)
+}
+
+fn mean_gap_formula(h: f64) -> f64 {
     let phi = (-0.5 * h * h).exp() / (2.0 * std::f64::consts::PI).sqrt();
     0.5 * h * libm::erfc(-h / std::f64::consts::SQRT_2) + phi
 }
@@ -329,6 +350,26 @@ mod tests {
         assert!((mean_gap(6.0) - 6.0).abs() < 1e-8);
         // deep interference: positive, decreasing
         assert!(mean_gap(-20.0) > 0.0 && mean_gap(-20.0) < mean_gap(-10.0));
+    }
+
+    /// Above FULL_FILM_H the shortcuts of `normal_cdf` and `mean_gap` return the formulas'
+    /// values bit for bit: checked on a geometric sweep of H from 1 (below the threshold both
+    /// sides evaluate the formulas) up to 1e300, and at the threshold itself. A threshold
+    /// below H ≈ 8.3 would fail here (there erf(H/√2) is not yet 1 in double).
+    #[test]
+    fn the_full_film_shortcuts_return_the_formulas_values() {
+        let mut h = 1.0;
+        let mut checked = 0;
+        while h < 1e300 {
+            for x in [h, FULL_FILM_H, h.next_up()] {
+                assert_eq!(mean_gap(x), mean_gap_formula(x), "mean gap, H = {x:e}");
+                assert_eq!(normal_cdf(x), normal_cdf_formula(x), "CDF, H = {x:e}");
+            }
+            h *= 1.0 + 1e-3;
+            checked += 1;
+        }
+        assert!(checked > 600_000, "{checked}");
+        assert_eq!(mean_gap(f64::INFINITY), f64::INFINITY);
     }
 
     /// The mean gap where its two terms nearly cancel, against H Φ(H) + φ(H) evaluated in
