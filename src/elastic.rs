@@ -67,17 +67,20 @@
 //! deflection value is a sum of contiguous dot products (two per source row, split at the wrap);
 //! [`ElasticShell::deflection_direct`] evaluates δ_E that way in n_theta²·n_z² multiply-adds.
 //! Because the sum over ξ is a circular correlation, δ_j = Σ_s g_s p_{j+s} per (k, η) pair, its
-//! θ-DFT is δ̂_m = conj(ĝ_m)·p̂_m exactly; [`ElasticShell::deflection`] therefore stores the
-//! conjugated real-FFT spectra of the n_z² kernel rows, scaled by 1/n_theta
-//! (n_z²·(n_theta/2+1) complex values: 0.15 MB at 72×16, 0.67 MB at 144×24, 1.2 MB at 144×32,
-//! in addition to the real kernel), and per call does n_z forward real FFTs of the pressure
-//! rows, n_z²·(n_theta/2+1) complex multiply-adds and n_z inverse real FFTs
-//! (O(n_z²·n_theta/2 + n_z·n_theta·log n_theta)); plans and scratch are made in `new`, the
-//! scratch is interior (`RefCell`, so the shell is `Send` but not `Sync`) and nothing is
-//! allocated per call. The two agree to round-off (≤ 1e-15 of the largest value measured on
-//! random fields, `tests/elastic.rs`). Measured (`benches/elastic.rs`, release): `deflection`
-//! 11 µs at 72×16, 47 µs at 144×24, 77 µs at 144×32; `deflection_direct` 3.2 ms at 144×24
-//! (≈ 68× slower).
+//! θ-DFT is δ̂_m = conj(ĝ_m)·p̂_m exactly. The shell is symmetric under θ → −θ and about its
+//! mid-plane, so the kernel is even in s (ĝ_m real) and G(k ← η) = G(n_z−1−k ← n_z−1−η); in
+//! the mirror sums and differences of the rows, p̂_η ± p̂_{n_z−1−η}, the n_z × n_z product of
+//! each mode splits into two real blocks of about half the size, a quarter of the complex
+//! product's multiplications. [`ElasticShell::deflection`] therefore stores those two blocks'
+//! spectra, scaled by 1/n_theta (about n_z²/2·(n_theta/2+1) reals, in addition to the real
+//! kernel; `new` checks both symmetries to 1e-10 of the largest value and refuses a kernel
+//! without them), and per call does n_z forward real FFTs of the pressure rows, the two block
+//! products and n_z inverse real FFTs (O(n_z²·n_theta/2 + n_z·n_theta·log n_theta)); plans
+//! and scratch are made in `new`, the scratch is interior (`RefCell`, so the shell is `Send`
+//! but not `Sync`) and nothing is allocated per call. It agrees with the direct product to
+//! round-off (≤ 1e-12 of the largest value on random fields, `tests/elastic.rs`); its cost
+//! against the direct product and against the grid is measured by `benches/elastic.rs`
+//! (README "Performance").
 //! [`ElasticShell::thermal_growth`] is a θ-DFT of the temperature rise (n_theta²/2·n_z·n_r),
 //! the per-mode transfer (n_theta/2·n_z²·n_r) and the inverse DFT (n_theta²/2·n_z), in
 //! preallocated scratch; the transfer holds (n_theta/2+1)·n_z²·n_r complex values (0.6 MB at
@@ -128,9 +131,15 @@ pub struct ElasticShell {
     n_r: usize,
     /// `kernel[(k·n_z + η)·n_theta + s]` = G((j, k) ← (j + s mod n_theta, η)) [m/Pa].
     kernel: Vec<f64>,
-    /// `kernel_hat[(k·n_z + η)·(n_theta/2+1) + m]` = conj(ĝ_{k,η}(m))/n_theta, ĝ the forward
-    /// real DFT of the kernel row `kernel[(k·n_z + η)·n_theta ..][..n_theta]` [m/Pa].
-    kernel_hat: Vec<C64>,
+    /// The kernel's spectra split by the shell's mirror symmetry about the mid-plane (see
+    /// [`ElasticShell::deflection`]): with ĝ_{k,η}(m)/n_theta the forward real DFT of the
+    /// kernel row `kernel[(k·n_z + η)·n_theta ..][..n_theta]`, real since the kernel is even in
+    /// θ, and a = ⌊n_z/2⌋, e = ⌈n_z/2⌉, for k, η < e:
+    /// `spec_even[(k·e + η)·(n_theta/2+1) + m]` = (ĝ_{k,η} + ĝ_{k,n_z−1−η})/(2 n_theta) for
+    /// η < a, ĝ_{k,a}/n_theta for the middle row η = a of an odd n_z; and for k, η < a
+    /// `spec_odd[(k·a + η)·(n_theta/2+1) + m]` = (ĝ_{k,η} − ĝ_{k,n_z−1−η})/(2 n_theta) [m/Pa].
+    spec_even: Vec<f64>,
+    spec_odd: Vec<f64>,
     /// Real FFT plans of length n_theta (forward and inverse), made once.
     fft_forward: Arc<dyn RealToComplex<f64>>,
     fft_inverse: Arc<dyn ComplexToReal<f64>>,
@@ -153,8 +162,14 @@ struct ConvScratch {
     row: Vec<f64>,
     /// Spectra of the n_z pressure rows, index η·(n_theta/2+1) + m.
     p_hat: Vec<C64>,
-    /// Spectrum of one deflection row, length n_theta/2+1 (destroyed by the inverse FFT).
-    d_hat: Vec<C64>,
+    /// Mirror sums and differences of the pressure spectra, p̂_η ± p̂_{n_z−1−η} (and the
+    /// middle row p̂_a of an odd n_z in the sums), index η·(n_theta/2+1) + m.
+    p_even: Vec<C64>,
+    p_odd: Vec<C64>,
+    /// Spectra of the deflection rows k and n_z−1−k, length n_theta/2+1 each (destroyed by
+    /// the inverse FFT).
+    d_low: Vec<C64>,
+    d_high: Vec<C64>,
     /// FFT work space, the larger of the forward and inverse scratch lengths.
     work: Vec<C64>,
 }
@@ -492,12 +507,17 @@ impl ElasticShell {
             fft_forward
                 .process_with_scratch(&mut row, g_hat, &mut work)
                 .map_err(|e| format!("elastic: kernel FFT: {e}"))?;
-            g_hat.iter_mut().for_each(|v| *v = v.conj() * inv_n);
+            g_hat.iter_mut().for_each(|v| *v *= inv_n);
         }
+        let (spec_even, spec_odd) = mirror_spectra(&kernel_hat, nz, n_modes)?;
+        let (half, even) = (nz / 2, nz.div_ceil(2));
         let conv = RefCell::new(ConvScratch {
             row,
             p_hat: vec![zero; nz * n_modes],
-            d_hat: vec![zero; n_modes],
+            p_even: vec![zero; even * n_modes],
+            p_odd: vec![zero; half * n_modes],
+            d_low: vec![zero; n_modes],
+            d_high: vec![zero; n_modes],
             work,
         });
 
@@ -506,7 +526,8 @@ impl ElasticShell {
             n_z: nz,
             n_r: nr,
             kernel,
-            kernel_hat,
+            spec_even,
+            spec_odd,
             fft_forward,
             fft_inverse,
             conv,
@@ -554,13 +575,17 @@ impl ElasticShell {
         let n = self.n_theta;
         let nz = self.n_z;
         let nh = n / 2 + 1;
+        let (half, even) = (nz / 2, nz.div_ceil(2));
         assert_eq!(pressure.len(), n * nz, "elastic: pressure length");
         assert_eq!(delta.len(), n * nz, "elastic: deflection length");
         let mut guard = self.conv.borrow_mut();
         let ConvScratch {
             row,
             p_hat,
-            d_hat,
+            p_even,
+            p_odd,
+            d_low,
+            d_high,
             work,
         } = &mut *guard;
         for (p_row, p_h) in pressure.chunks_exact(n).zip(p_hat.chunks_exact_mut(nh)) {
@@ -569,30 +594,54 @@ impl ElasticShell {
                 .process_with_scratch(row, p_h, work)
                 .expect("elastic: forward FFT buffers sized in new");
         }
-        for (d_row, h_k) in delta
-            .chunks_exact_mut(n)
-            .zip(self.kernel_hat.chunks_exact(nh * nz))
-        {
-            // δ̂_k(m) = Σ_η conj(ĝ_{k,η}(m))/n · p̂_η(m).
-            let mut rows = h_k.chunks_exact(nh).zip(p_hat.chunks_exact(nh));
-            let (h0, p0) = rows.next().expect("n_z ≥ 1");
-            for ((d, h), p) in d_hat.iter_mut().zip(h0).zip(p0) {
-                *d = h * p;
+        // Mirror sums and differences of the rows η and n_z − 1 − η.
+        for eta in 0..half {
+            let (lo, hi) = (
+                &p_hat[eta * nh..][..nh],
+                &p_hat[(nz - 1 - eta) * nh..][..nh],
+            );
+            let e = &mut p_even[eta * nh..][..nh];
+            for ((e, a), b) in e.iter_mut().zip(lo).zip(hi) {
+                *e = a + b;
             }
-            for (h, p) in rows {
-                for ((d, h), p) in d_hat.iter_mut().zip(h).zip(p) {
-                    *d += h * p;
+            let o = &mut p_odd[eta * nh..][..nh];
+            for ((o, a), b) in o.iter_mut().zip(lo).zip(hi) {
+                *o = a - b;
+            }
+        }
+        if even > half {
+            p_even[half * nh..][..nh].copy_from_slice(&p_hat[half * nh..][..nh]);
+        }
+        for k in 0..even {
+            // δ̂_k = E_k + O_k and δ̂_{n_z−1−k} = E_k − O_k, E_k = Σ_η A⁺_{k,η} (p̂_η + p̂_{n_z−1−η})
+            // and O_k = Σ_η A⁻_{k,η} (p̂_η − p̂_{n_z−1−η}), the A real.
+            mode_product(&self.spec_even[k * even * nh..][..even * nh], p_even, d_low);
+            if k < half {
+                mode_product(&self.spec_odd[k * half * nh..][..half * nh], p_odd, d_high);
+                for (l, h) in d_low.iter_mut().zip(d_high.iter_mut()) {
+                    let (e, o) = (*l, *h);
+                    *l = e + o;
+                    *h = e - o;
                 }
             }
-            // The mean and (even n) Nyquist terms of a real signal are real; drop the round-off.
-            d_hat[0].im = 0.0;
-            if n.is_multiple_of(2) {
-                d_hat[nh - 1].im = 0.0;
+            self.inverse_row(d_low, &mut delta[k * n..][..n], work);
+            if k < half {
+                self.inverse_row(d_high, &mut delta[(nz - 1 - k) * n..][..n], work);
             }
-            self.fft_inverse
-                .process_with_scratch(d_hat, d_row, work)
-                .expect("elastic: inverse FFT buffers sized in new");
         }
+    }
+
+    /// One deflection row from its spectrum (destroyed) by the inverse real FFT.
+    fn inverse_row(&self, d_hat: &mut [C64], d_row: &mut [f64], work: &mut [C64]) {
+        // The mean and (even n) Nyquist terms of a real signal are real; drop the round-off.
+        let nh = d_hat.len();
+        d_hat[0].im = 0.0;
+        if self.n_theta.is_multiple_of(2) {
+            d_hat[nh - 1].im = 0.0;
+        }
+        self.fft_inverse
+            .process_with_scratch(d_hat, d_row, work)
+            .expect("elastic: inverse FFT buffers sized in new");
     }
 
     /// The same δ_E as [`ElasticShell::deflection`] by the direct circulant product,
@@ -832,6 +881,77 @@ fn dft_weight(m: usize, n: usize) -> f64 {
 
 /// Reference solution by one sparse Cholesky solve of the assembled 3D stiffness (no Fourier
 /// decomposition), to check the mode-by-mode solution against.
+/// d(m) = Σ_η a_η(m)·x_η(m) over the rows of `a` (real, length n_h each) and `x` (complex).
+#[inline]
+fn mode_product(a: &[f64], x: &[C64], d: &mut [C64]) {
+    let nh = d.len();
+    let mut rows = a.chunks_exact(nh).zip(x.chunks_exact(nh));
+    let (a0, x0) = rows.next().expect("at least one row");
+    for ((d, &a), x) in d.iter_mut().zip(a0).zip(x0) {
+        *d = x * a;
+    }
+    for (a, x) in rows {
+        for ((d, &a), x) in d.iter_mut().zip(a).zip(x) {
+            *d += x * a;
+        }
+    }
+}
+
+/// Largest deviation, relative to the largest spectral value, that the kernel's spectra may
+/// have from the symmetries [`ElasticShell::deflection`] relies on (evenness in θ: real
+/// spectra; the mirror about the mid-plane: ĝ_{k,η} = ĝ_{n_z−1−k,n_z−1−η}). Both hold
+/// exactly for the isotropic shell on its uniform grid with either end condition; measured
+/// deviations are round-off, ~1e-15.
+const SYMMETRY_RTOL: f64 = 1e-10;
+
+/// The real mirror-split spectra `spec_even` and `spec_odd` of [`ElasticShell`] from the
+/// kernel's spectra `hat[(k·n_z + η)·n_modes + m]` = ĝ_{k,η}(m)/n_theta, after checking the
+/// symmetries they rely on.
+fn mirror_spectra(hat: &[C64], nz: usize, nh: usize) -> Result<(Vec<f64>, Vec<f64>), String> {
+    let g = |k: usize, eta: usize| &hat[(k * nz + eta) * nh..][..nh];
+    let scale = hat.iter().fold(0.0f64, |a, v| a.max(v.re.abs()));
+    let mut dev = 0.0f64;
+    for k in 0..nz {
+        for eta in 0..nz {
+            for (v, w) in g(k, eta).iter().zip(g(nz - 1 - k, nz - 1 - eta)) {
+                dev = dev.max(v.im.abs()).max((v.re - w.re).abs());
+            }
+        }
+    }
+    if !(dev <= SYMMETRY_RTOL * scale) {
+        return Err(format!(
+            "elastic: influence kernel not symmetric (deviation {dev:e} of {scale:e}); the \
+             mirror-split convolution needs a kernel even in θ and symmetric about the mid-plane"
+        ));
+    }
+    let (half, even) = (nz / 2, nz.div_ceil(2));
+    let mut spec_even = vec![0.0; even * even * nh];
+    let mut spec_odd = vec![0.0; half * half * nh];
+    for k in 0..even {
+        for eta in 0..even {
+            let out = &mut spec_even[(k * even + eta) * nh..][..nh];
+            if eta < half {
+                for ((o, a), b) in out.iter_mut().zip(g(k, eta)).zip(g(k, nz - 1 - eta)) {
+                    *o = 0.5 * (a.re + b.re);
+                }
+            } else {
+                for (o, a) in out.iter_mut().zip(g(k, eta)) {
+                    *o = a.re;
+                }
+            }
+        }
+    }
+    for k in 0..half {
+        for eta in 0..half {
+            let out = &mut spec_odd[(k * half + eta) * nh..][..nh];
+            for ((o, a), b) in out.iter_mut().zip(g(k, eta)).zip(g(k, nz - 1 - eta)) {
+                *o = 0.5 * (a.re - b.re);
+            }
+        }
+    }
+    Ok((spec_even, spec_odd))
+}
+
 #[cfg(test)]
 mod direct {
     use super::*;

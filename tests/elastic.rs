@@ -499,13 +499,15 @@ fn random_pressure(len: usize, seed: u64) -> Vec<f64> {
 /// The FFT convolution of `deflection` equals the direct circulant product `deflection_direct`
 /// to round-off: both evaluate the same finite sum exactly, the FFT with O(ε log n) relative
 /// error of the largest term. Non-power-of-two grids (144 = 2⁴·3², 90 = 2·3²·5), an odd
-/// n_theta (no Nyquist mode, 45×6), random fields, and single loads at the periodic seam
-/// (ξ = 0 and n_theta − 1), which also pin the convolution direction against `influence`.
+/// n_theta (no Nyquist mode, 45×6), odd n_z (the middle row of the mirror split: 36×7, 8×1),
+/// random fields (no symmetry in z, so both mirror parts count), and single loads at the
+/// periodic seam (ξ = 0 and n_theta − 1) and off the mid-plane, which also pin the
+/// convolution direction against `influence`.
 #[test]
 fn fft_deflection_equals_direct_product() {
     const FFT_VS_DIRECT_RTOL: f64 = 1e-12;
     let max_abs = |v: &[f64]| v.iter().fold(0.0f64, |a, x| a.max(x.abs()));
-    for (nt, nz) in [(144, 24), (90, 10), (45, 6)] {
+    for (nt, nz) in [(144, 24), (90, 10), (45, 6), (36, 7), (8, 1)] {
         let p = params(nt, nz, 4);
         let sh = shell(&p, EndCondition::Free);
         let nc = sh.len();

@@ -478,28 +478,37 @@ mod tests {
     /// The Anderson fallback after MAX_BACKTRACKS halvings in a row: the full model on 16 × 4
     /// from its initial equilibrium (asperity contact at rest), the shaft put at 20 rad/s and
     /// the journal moving into the bore at 0.1 mm/s. Newton's steps keep failing the residual
-    /// test here; with the fallback the solve converges (measured: 164 passes), with halving
-    /// alone (the fallback switched off) the deflection runs away and the film thickness
-    /// becomes non-finite. Found in a scan of 4 grids × 6 speeds × 4 velocities, where the
-    /// fallback engaged in 22 cases: it is needed in this one, slower than halving alone in
-    /// most (e.g. 146 against 26 passes on 8 × 2 at 2 rad/s, −0.1 mm/s), and in two cases on
-    /// 24 × 4 at 80 rad/s it fails where halving alone converges (README "Robustness").
-    /// The pass count is pinned exactly, as the stepping statistics are (the solve is
-    /// deterministic): it depends on when the fallback engages, after the fourth halving in a
-    /// row (after the third it takes 105 passes).
+    /// test here; with the fallback the solve converges, with halving alone (the fallback
+    /// switched off) the deflection runs away and the film thickness becomes non-finite. Found
+    /// in a scan of 4 grids × 6 speeds × 4 velocities, where the fallback engaged in 22 cases:
+    /// it is needed in this one, slower than halving alone in most (e.g. 146 against 26 passes
+    /// on 8 × 2 at 2 rad/s, −0.1 mm/s), and in two cases on 24 × 4 at 80 rad/s it fails where
+    /// halving alone converges (README "Robustness").
     ///
-    /// Whether the fallback's 150-odd passes here converge within the 200 allowed depends on
-    /// round-off: measured with the speed perturbed by 0, 1e-13, 1e-12 and 3e-12 of itself and
-    /// both factorisations of the Reynolds matrix (band form and sparse Cholesky, which differ
-    /// by round-off), it converged in 7 of the 8 runs (83–164 passes; not in the band form at
-    /// the unperturbed speed) and halving alone in none. So the case is run, as when it was
-    /// found, with the sparse Cholesky for every matrix; the scan's count of converged cases
-    /// moves by round-off in the same way (92–94 of 96 for either factorisation).
+    /// Whether the fallback's 80–160 passes here converge within the 200 allowed depends on
+    /// round-off, so one solve cannot show it: a change of summation order anywhere (the
+    /// deflection's, the contact table's) flips single cases. The test therefore solves the
+    /// case twelve times, at the speed perturbed by 0, 1e-13, ±1e-12, 2e-12 and 3e-12 of
+    /// itself, with both factorisations of the Reynolds matrix (band form and sparse
+    /// Cholesky, which differ by round-off), and requires at least 8 to converge. Measured: 10
+    /// of the 12 (82–161 passes); with halving alone (MAX_BACKTRACKS unbounded, a throw-away
+    /// build) none, every one ending on a non-finite film thickness.
     #[test]
     fn the_anderson_fallback_rescues_a_solve_that_halving_does_not() {
-        let f = solve_from_rest((16, 4), CouplingMethod::Newton, -1e-4, 20.0, false)
-            .expect("converges with the fallback");
-        assert_eq!(f.coupling_iterations, 164);
+        let mut converged = Vec::new();
+        for band in [true, false] {
+            for eps in [0.0, 1e-13, 1e-12, -1e-12, 2e-12, 3e-12] {
+                let omega = 20.0 * (1.0 + eps);
+                if let Ok(f) = solve_from_rest((16, 4), CouplingMethod::Newton, -1e-4, omega, band)
+                {
+                    converged.push(f.coupling_iterations);
+                }
+            }
+        }
+        eprintln!("converged: {} of 12, passes {converged:?}", converged.len());
+        assert!(converged.len() >= 8, "{converged:?}");
+        // Converged by the fallback, not by Newton's steps (which take a few passes).
+        assert!(converged.iter().all(|&n| n > 30), "{converged:?}");
     }
 
     #[test]
