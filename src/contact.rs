@@ -23,9 +23,20 @@ pub trait ContactLaw: Send + Sync {
 /// F_n(H) = ∫_H^∞ (s−H)^n φ(s) ds by quadrature: substituting s = H + u² turns the integrand
 /// into 2u^(2n+1) φ(H+u²), smooth for n ≥ 0, integrated by composite Simpson.
 pub fn f_n_exact(n: f64, h: f64) -> f64 {
+    f_n_quadrature(n, h, 4000)
+}
+
+/// Intervals of the F_5/2 table's quadrature. Its integrand 2u⁶ φ(H+u²) is even in u, so its
+/// odd derivatives vanish at u = 0 (and, with φ, at the upper end): the Euler–Maclaurin
+/// terms of the rule vanish and it converges far faster than its h⁴ (measured on H ∈ [−6,
+/// 6.9]: 250 intervals agree with 64 000 to 4e-16 relative). 400 keep a margin and cost a
+/// tenth of [`f_n_exact`]'s 4000, which the odd integrands of the integer orders need.
+const F52_TABLE_INTERVALS: usize = 400;
+
+/// [`f_n_exact`] with `m` (even) Simpson intervals.
+fn f_n_quadrature(n: f64, h: f64, m: usize) -> f64 {
     // φ(s) < 1e-39 once s = H + u² > 13.5, so integrate u ∈ [0, √(13.5 − H)].
     let u_max = (13.5 - h).max(1.0).sqrt();
-    let m = 4000usize; // even
     let du = u_max / m as f64;
     let inv_sqrt_2pi = 1.0 / (2.0 * std::f64::consts::PI).sqrt();
     let f = |u: f64| {
@@ -55,7 +66,10 @@ fn f52_table() -> &'static F52Table {
     TABLE.get_or_init(|| {
         let n = ((TABLE_H_MAX - TABLE_H_MIN) / TABLE_DH).round() as usize + 1;
         let ln_f: Vec<f64> = (0..n)
-            .map(|j| f_n_exact(2.5, TABLE_H_MIN + j as f64 * TABLE_DH).ln())
+            .map(|j| {
+                let h = TABLE_H_MIN + j as f64 * TABLE_DH;
+                f_n_quadrature(2.5, h, F52_TABLE_INTERVALS).ln()
+            })
             .collect();
         // Fritsch–Carlson monotone slopes of ln F (ln F is decreasing in H); at the ends the
         // shape-preserving three-point formula of PCHIP (Moler, Numerical Computing with
@@ -226,6 +240,42 @@ mod tests {
         assert!((f_n_exact(0.0, 0.0) - 0.5).abs() < 1e-10);
         assert!((f_n_exact(1.0, 0.0) - 1.0 / (2.0 * std::f64::consts::PI).sqrt()).abs() < 1e-10);
         assert!((f_n_exact(2.0, 0.0) - 0.5).abs() < 1e-10);
+    }
+
+    /// The quadrature against the closed forms of the integer orders, Q(H) = ½ erfc(H/√2):
+    /// F_0 = Q, F_1 = φ − H Q, F_2 = (1 + H²) Q − H φ, on H ∈ [−6, 6] (the F_5/2 table's
+    /// range). 1e-10 relative: measured ≤ 2.5e-12 (F_2 at H = 6, where the closed form's two
+    /// terms are 750× the result).
+    #[test]
+    fn f_n_matches_the_closed_forms_of_integer_orders() {
+        let phi = |h: f64| (-0.5 * h * h).exp() / (2.0 * std::f64::consts::PI).sqrt();
+        let q = |h: f64| 0.5 * libm::erfc(h / std::f64::consts::SQRT_2);
+        for h in [-6.0, -3.0, -0.7, 0.0, 1.5, 3.0, 4.5, 6.0] {
+            let exact = [q(h), phi(h) - h * q(h), (1.0 + h * h) * q(h) - h * phi(h)];
+            for (n, e) in exact.into_iter().enumerate() {
+                let f = f_n_exact(n as f64, h);
+                assert!(
+                    (f / e - 1.0).abs() < 1e-10,
+                    "F_{n}({h}) = {f:e}, closed form {e:e}"
+                );
+            }
+        }
+    }
+
+    /// The F_5/2 table's nodes, by F52_TABLE_INTERVALS, agree with the ten times finer
+    /// quadrature of `f_n_exact` to 3e-14 relative at every node (measured 8e-15, the
+    /// round-off of the 4000-term sums). With 40 intervals they differ by 2e-6 (measured) and fail.
+    #[test]
+    fn the_f52_tables_quadrature_is_at_round_off() {
+        let n_nodes = ((TABLE_H_MAX - TABLE_H_MIN) / TABLE_DH).round() as usize + 1;
+        let mut worst = 0.0f64;
+        for j in 0..n_nodes {
+            let h = TABLE_H_MIN + j as f64 * TABLE_DH;
+            let fine = f_n_exact(2.5, h);
+            worst = worst.max((f_n_quadrature(2.5, h, F52_TABLE_INTERVALS) / fine - 1.0).abs());
+        }
+        eprintln!("table quadrature against 4000 intervals: {worst:e}");
+        assert!(worst < 3e-14, "{worst:e}");
     }
 
     /// Closed form at H = 0: F_n(0) = ∫₀^∞ sⁿ φ(s) ds = 2^(n/2) Γ((n+1)/2) / (2√π).
