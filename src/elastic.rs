@@ -93,6 +93,7 @@
 #![forbid(unsafe_code)]
 
 use crate::grid::Grid;
+use crate::linsolve::dot;
 use crate::params::Params;
 use nalgebra::Complex;
 use realfft::{ComplexToReal, RealFftPlanner, RealToComplex};
@@ -736,28 +737,6 @@ fn lame_constants(e: f64, nu: f64) -> (f64, f64) {
     (lambda, mu)
 }
 
-/// Dot product of the common length of `a` and `b`, eight accumulators so that it vectorises.
-#[inline]
-fn dot(a: &[f64], b: &[f64]) -> f64 {
-    let m = a.len().min(b.len());
-    let (a, b) = (&a[..m], &b[..m]);
-    let ca = a.chunks_exact(8);
-    let cb = b.chunks_exact(8);
-    let tail: f64 = ca
-        .remainder()
-        .iter()
-        .zip(cb.remainder())
-        .map(|(x, y)| x * y)
-        .sum();
-    let mut acc = [0.0f64; 8];
-    for (x, y) in ca.zip(cb) {
-        for q in 0..8 {
-            acc[q] += x[q] * y[q];
-        }
-    }
-    ((acc[0] + acc[4]) + (acc[1] + acc[5])) + ((acc[2] + acc[6]) + (acc[3] + acc[7])) + tail
-}
-
 /// Two-point Gauss abscissae on [−1, 1] (weights 1).
 const GAUSS2: [f64; 2] = [-0.577_350_269_189_625_8, 0.577_350_269_189_625_8];
 
@@ -1366,16 +1345,6 @@ mod tests {
             format!("{sh:?}"),
             "ElasticShell { n_theta: 8, n_z: 2, n_r: 1, .. }"
         );
-    }
-
-    #[test]
-    fn dot_matches_naive_for_all_lengths() {
-        for m in 0..40 {
-            let a: Vec<f64> = (0..m).map(|i| (i as f64 * 0.7).sin()).collect();
-            let b: Vec<f64> = (0..m + 3).map(|i| (i as f64 * 1.3).cos()).collect();
-            let naive: f64 = a.iter().zip(&b).map(|(x, y)| x * y).sum();
-            assert!((dot(&a, &b) - naive).abs() <= 1e-14 * (1.0 + m as f64));
-        }
     }
 
     #[test]

@@ -620,9 +620,28 @@ fn combine(basis: &[Vec<f64>], y: &[f64], z: &mut [f64]) {
     }
 }
 
+/// Dot product of the common length of `a` and `b`, eight accumulators so that it vectorises
+/// (a single running sum is bound by the latency of its additions). Shared by the GMRES of
+/// the coupling, the heat solve's BiCGSTAB and the elastic direct product.
 #[inline]
-fn dot(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| x * y).sum()
+pub(crate) fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let m = a.len().min(b.len());
+    let (a, b) = (&a[..m], &b[..m]);
+    let ca = a.chunks_exact(8);
+    let cb = b.chunks_exact(8);
+    let tail: f64 = ca
+        .remainder()
+        .iter()
+        .zip(cb.remainder())
+        .map(|(x, y)| x * y)
+        .sum();
+    let mut acc = [0.0f64; 8];
+    for (x, y) in ca.zip(cb) {
+        for q in 0..8 {
+            acc[q] += x[q] * y[q];
+        }
+    }
+    ((acc[0] + acc[4]) + (acc[1] + acc[5])) + ((acc[2] + acc[6]) + (acc[3] + acc[7])) + tail
 }
 
 #[inline]
@@ -633,6 +652,16 @@ fn norm(a: &[f64]) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn dot_matches_naive_for_all_lengths() {
+        for m in 0..40 {
+            let a: Vec<f64> = (0..m).map(|i| (i as f64 * 0.7).sin()).collect();
+            let b: Vec<f64> = (0..m + 3).map(|i| (i as f64 * 1.3).cos()).collect();
+            let naive: f64 = a.iter().zip(&b).map(|(x, y)| x * y).sum();
+            assert!((dot(&a, &b) - naive).abs() <= 1e-14 * (1.0 + m as f64));
+        }
+    }
 
     /// The band factorisation against the matrix it factorises: a diagonally dominant band
     /// matrix (n = 23, b = 4, zeros and non-zeros inside the band, so the fill matters) with

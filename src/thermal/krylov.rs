@@ -29,6 +29,8 @@
 // index-heavy sparse kernels: explicit index loops read clearer than zipped iterators
 #![allow(clippy::needless_range_loop)]
 
+use crate::linsolve::dot;
+
 /// Iterations of ILU(0) alone after which a solve switches to the two-level preconditioner.
 /// Above the 9–12 iterations the default grid's start-up steps needed in the storage order
 /// (3–6 in the radial-line order; so those are unchanged);
@@ -169,11 +171,6 @@ pub struct Krylov {
     pub two_level_iterations: usize,
     /// Relative residual ‖b − Ax‖/‖b‖ of the last solve.
     pub residual: f64,
-}
-
-#[inline]
-fn dot(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
 /// A symmetric permutation P A Pᵀ of the caller's system: the order its unknowns are
