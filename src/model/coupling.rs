@@ -212,7 +212,7 @@ impl FilmSolver {
             if safeguard && r_norm >= r_prev && it > 0 {
                 // The last step made things worse: halve it (δ = δ_prev + ½Δ) and re-solve.
                 backtracks += 1;
-                if backtracks > MAX_BACKTRACKS {
+                if falls_back(backtracks) {
                     newton = false;
                     cw.anderson.update(delta, &cw.g_delta);
                     continue;
@@ -303,6 +303,12 @@ impl FilmSolver {
     }
 }
 
+/// Whether the `backtracks`-th pass in a row whose residual rose falls back to the Anderson
+/// fixed point instead of halving the step once more: after [`MAX_BACKTRACKS`] halvings.
+fn falls_back(backtracks: u32) -> bool {
+    backtracks > MAX_BACKTRACKS
+}
+
 /// The load–deformation residual R = G(p + p_c) − δ into `resid`, and its Euclidean norm
 /// (the backtracking safeguard's measure).
 fn newton_residual(g_delta: &[f64], delta: &[f64], resid: &mut [f64]) -> f64 {
@@ -362,6 +368,16 @@ mod tests {
             f.coupling_iterations,
             [f.f_h[0] + f.f_c[0], f.f_h[1] + f.f_c[1]],
         )
+    }
+
+    /// The fallback engages on the fifth rising residual in a row, after four halvings (the
+    /// fallback test below needs it engaged, but cannot tell after which halving).
+    #[test]
+    fn the_fallback_follows_the_fourth_halving() {
+        assert_eq!(MAX_BACKTRACKS, 4);
+        assert!(!falls_back(1));
+        assert!(!falls_back(4));
+        assert!(falls_back(5));
     }
 
     /// The residual and its norm: R = G(p + p_c) − δ, ‖R‖₂ (a 3-4-5 triangle and a zero).
