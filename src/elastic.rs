@@ -81,9 +81,9 @@
 //! round-off (≤ 1e-12 of the largest value on random fields, `tests/elastic.rs`); its cost
 //! against the direct product and against the grid is measured by `benches/elastic.rs`
 //! (README "Performance").
-//! [`ElasticShell::thermal_growth`] is a θ-DFT of the temperature rise (n_theta²/2·n_z·n_r),
-//! the per-mode transfer (n_theta/2·n_z²·n_r) and the inverse DFT (n_theta²/2·n_z), in
-//! preallocated scratch; the transfer holds (n_theta/2+1)·n_z²·n_r complex values (0.6 MB at
+//! [`ElasticShell::thermal_growth`] is a θ real FFT of each row of the temperature rise
+//! (n_z·n_r of them), the per-mode transfer (n_theta/2·n_z²·n_r) and n_z inverse real FFTs, in
+//! preallocated scratch (the deflection's); the transfer holds (n_theta/2+1)·n_z²·n_r complex values (0.6 MB at
 //! 72×16×4, 4.8 MB at 144×32×4).
 //!
 //! # Approximations
@@ -148,9 +148,6 @@ pub struct ElasticShell {
     conv: RefCell<ConvScratch>,
     /// `thermal_transfer[(m·n_z + k)·n_z·n_r + (k' + n_z·l')]` = Θ_m[k, (k', l')] [m/K].
     thermal_transfer: Vec<C64>,
-    /// cos(2πq/n_theta), sin(2πq/n_theta), q = 0..n_theta.
-    cos_tab: Vec<f64>,
-    sin_tab: Vec<f64>,
     /// Scratch: θ-DFT of the shell temperature rise, index m·n_z·n_r + (k + n_z·l).
     t_hat: Vec<C64>,
     /// Scratch: DFT of the bore growth, index m·n_z + k (weights and 1/n included).
@@ -533,8 +530,6 @@ impl ElasticShell {
             fft_inverse,
             conv,
             thermal_transfer,
-            cos_tab,
-            sin_tab,
             t_hat: vec![zero; n_modes * nkl],
             h_hat: vec![zero; n_modes * nz],
         })
@@ -684,48 +679,37 @@ impl ElasticShell {
         let n_modes = n / 2 + 1;
         assert_eq!(dt_shell.len(), n * nkl, "elastic: shell temperature length");
         assert_eq!(delta_t.len(), n * nz, "elastic: thermal growth length");
-        let (cos_tab, sin_tab) = (&self.cos_tab, &self.sin_tab);
-        // Forward DFT over θ of every (k, l) row: T̂_m = Σ_i ΔT_i ω^{−mi}.
-        for (kl, row) in dt_shell.chunks_exact(n).enumerate() {
-            for m in 0..n_modes {
-                let (mut re, mut im) = (0.0, 0.0);
-                let mut q = 0usize;
-                for &v in row {
-                    re += v * cos_tab[q];
-                    im -= v * sin_tab[q];
-                    q += m;
-                    if q >= n {
-                        q -= n;
-                    }
-                }
-                self.t_hat[m * nkl + kl] = C64::new(re, im);
+        let mut guard = self.conv.borrow_mut();
+        let ConvScratch {
+            row, d_low, work, ..
+        } = &mut *guard;
+        // Forward real FFT over θ of every (k, l) row: T̂_m = Σ_i ΔT_i ω^{−mi}.
+        for (kl, t_row) in dt_shell.chunks_exact(n).enumerate() {
+            row.copy_from_slice(t_row);
+            self.fft_forward
+                .process_with_scratch(row, d_low, work)
+                .expect("elastic: forward FFT buffers sized in new");
+            for (m, v) in d_low.iter().enumerate() {
+                self.t_hat[m * nkl + kl] = *v;
             }
         }
-        // Per-mode transfer, with the inverse-DFT weight w_m/n folded in.
+        // Per-mode transfer, with the inverse's 1/n folded in (the inverse real FFT counts
+        // each conjugate pair itself: the weights w_m of the modes 0..=n/2).
+        let inv_n = 1.0 / n as f64;
         for m in 0..n_modes {
-            let w = dft_weight(m, n) / n as f64;
             let t_m = &self.t_hat[m * nkl..(m + 1) * nkl];
             for k in 0..nz {
                 let theta = &self.thermal_transfer[(m * nz + k) * nkl..(m * nz + k + 1) * nkl];
                 let acc: C64 = theta.iter().zip(t_m).map(|(a, b)| a * b).sum();
-                self.h_hat[m * nz + k] = acc * w;
+                self.h_hat[m * nz + k] = acc * inv_n;
             }
         }
-        // Inverse DFT: δ(j, k) = Σ_m Re(ĥ_m(k) ω^{mj}).
+        // Inverse real FFT per row: δ(j, k) = Σ_m w_m Re(ĥ_m(k) ω^{mj}).
         for (k, out_row) in delta_t.chunks_exact_mut(n).enumerate() {
-            for (j, out) in out_row.iter_mut().enumerate() {
-                let mut s = 0.0;
-                let mut q = 0usize;
-                for m in 0..n_modes {
-                    let h = self.h_hat[m * nz + k];
-                    s += h.re * cos_tab[q] - h.im * sin_tab[q];
-                    q += j;
-                    if q >= n {
-                        q -= n;
-                    }
-                }
-                *out = s;
+            for (m, v) in d_low.iter_mut().enumerate() {
+                *v = self.h_hat[m * nz + k];
             }
+            self.inverse_row(d_low, out_row, work);
         }
     }
 }
