@@ -154,7 +154,8 @@ pub struct ElasticShell {
     h_hat: Vec<C64>,
 }
 
-/// Preallocated buffers of the FFT convolution in [`ElasticShell::deflection`].
+/// Preallocated buffers of the real FFTs over θ: the convolution of [`ElasticShell::deflection`]
+/// and the transforms of [`ElasticShell::thermal_growth`].
 struct ConvScratch {
     /// One pressure row (the forward FFT destroys its input), length n_theta.
     row: Vec<f64>,
