@@ -87,6 +87,10 @@ pub(crate) struct CouplingWork {
     /// change predicted on the way (see [`PROBE_FORCING`]; off only to show in tests what it
     /// saves).
     pub probe: bool,
+    /// Whether the next solve starts from a deflection predicted to first order for its point
+    /// (`jacobians::predict_move`): its first pass may then end its Newton step's solve early
+    /// as the later ones do. Cleared by every solve.
+    pub predicted_start: bool,
     /// Warm starts at entry, restored when a solve fails.
     entry_p: Vec<f64>,
     entry_delta: Vec<f64>,
@@ -108,6 +112,7 @@ impl CouplingWork {
             dpc: vec![0.0; n],
             gmres: Gmres::new(n, NEWTON_RESTART),
             probe: true,
+            predicted_start: false,
             entry_p: vec![0.0; n],
             entry_delta: vec![0.0; n],
         }
@@ -139,6 +144,7 @@ impl FilmSolver {
         self.coupling.entry_p.clone_from(&st.p);
         self.coupling.entry_delta.clone_from(&delta);
         let r = self.solve(core, st, &mut delta, pos, vel, u);
+        self.coupling.predicted_start = false;
         st.delta_e = delta;
         if r.is_err() {
             st.p.clone_from(&self.coupling.entry_p);
@@ -177,6 +183,7 @@ impl FilmSolver {
         let mut backtracks = 0u32;
         let mut last_change = f64::NAN;
         let mut derivatives_done = false;
+        let predicted_start = cw.predicted_start;
         for it in 0..max_it {
             film.fill(core, st, delta, pos, vel)?;
             let stats = film
@@ -258,7 +265,7 @@ impl FilmSolver {
             // pressure change that iterate predicts is within the eq. 27 tolerance with the
             // margin PROBE_MARGIN, this pass is the converged one and the rest of the solve,
             // which would only sharpen a step that is not taken, is saved.
-            let probe_rtol = if safeguard && it > 0 && probe_on {
+            let probe_rtol = if safeguard && (it > 0 || predicted_start) && probe_on {
                 PROBE_FORCING
             } else {
                 0.0

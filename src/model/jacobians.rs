@@ -158,6 +158,16 @@ fn coupled_response(
     solver: &mut FilmSolver,
     jw: &mut JacobianWork,
 ) -> ([f64; 2], [f64; 2]) {
+    coupled_response_to(core, solver, jw, SENSITIVITY_RTOL)
+}
+
+/// [`coupled_response`] with the deflection change solved to the relative residual `rtol`.
+fn coupled_response_to(
+    core: &Core,
+    solver: &mut FilmSolver,
+    jw: &mut JacobianWork,
+    rtol: f64,
+) -> ([f64; 2], [f64; 2]) {
     let n = jw.dh.len();
     let is_coupled = coupled(core, solver);
     let film = &mut solver.film;
@@ -182,7 +192,7 @@ fn coupled_response(
             |_| {},
             rhs,
             ddelta,
-            SENSITIVITY_RTOL,
+            rtol,
             KRYLOV_MAX,
         );
         for c in 0..n {
@@ -233,6 +243,65 @@ fn velocity_seed(core: &Core, film: &FilmWork, dir: usize, out: &mut [f64]) {
                 }
             };
         }
+    }
+}
+
+/// Relative residual of the deflection change of [`predict_move`]: that of the Newton step of
+/// the load–deformation iteration, whose place the prediction takes.
+const MOVE_RTOL: f64 = super::coupling::NEWTON_FORCING;
+
+/// The deflection at the journal moved by `dpos` [m] and `dvel` [m/s] from the last coupled
+/// solve (whose fields are those of `st`, at speed `omega`; fields and speed unchanged), to
+/// first order, added to `st.delta_e`: δ + dδ with (I − G J) dδ = G(J dh_r + dp₀), dh_r the
+/// rigid film change of the move and dp₀ the direct pressure response to the change of its
+/// squeeze term (the linearisation of the eq. 27 iteration at its converged point, as the
+/// stiffness and the damping; back-substitutions on the last factorisation, no new one).
+/// Returns false, changing nothing, without the load–deformation coupling. The added change
+/// stays in the work buffers for [`unpredict_move`].
+///
+/// Why: the end-of-step solve at the step's solution starts from the deflection of its second
+/// stage, a point apart by the step's correction; started from that deflection the solve's
+/// first pass is off by the whole response to that move (its Newton step then leaves an error
+/// quadratic in it, which in 40 % of the 72 × 12 start-up's end-of-step solves needed a third
+/// pass). The prediction leaves an error quadratic in the move, and replaces that first pass.
+pub(crate) fn predict_move(
+    core: &Core,
+    solver: &mut FilmSolver,
+    jw: &mut JacobianWork,
+    st: &mut State,
+    omega: f64,
+    dpos: [f64; 2],
+    dvel: [f64; 2],
+) -> bool {
+    if !coupled(core, solver) {
+        return false;
+    }
+    let g = &core.grid;
+    let u = omega * core.params.journal_radius();
+    film_derivatives(core, &mut solver.film, jw, st, u);
+    let area = g.area();
+    let phi_c = &solver.film.flow.phi_c;
+    for k in 0..g.n_z {
+        for i in 0..g.n_theta {
+            let c = g.idx(i, k);
+            // h = C − x cosθ − y sinθ + …; the squeeze seeds of `velocity_seed`, combined.
+            jw.dh_r[c] = -g.cos[i] * dpos[0] - g.sin[i] * dpos[1];
+            jw.dp0[c] = area * phi_c[c] * (g.cos[i] * dvel[0] + g.sin[i] * dvel[1]);
+        }
+    }
+    solver.film.reynolds.solve_perturbation(&mut jw.dp0);
+    coupled_response_to(core, solver, jw, MOVE_RTOL);
+    for (d, &dd) in st.delta_e.iter_mut().zip(&jw.ddelta) {
+        *d += dd;
+    }
+    true
+}
+
+/// Undoes the last [`predict_move`] (to round-off): `st.delta_e` back to the deflection
+/// of the last solve.
+pub(crate) fn unpredict_move(jw: &JacobianWork, st: &mut State) {
+    for (d, &dd) in st.delta_e.iter_mut().zip(&jw.ddelta) {
+        *d -= dd;
     }
 }
 
@@ -595,6 +664,78 @@ mod tests {
                 "cell {c}: linearised {b:e} vs direct {a:e} of {scale:e}"
             );
         }
+    }
+
+    /// Relative Euclidean distance |a − b| / |b − base|.
+    fn rel_to(a: &[f64], b: &[f64], base: &[f64]) -> f64 {
+        let num: f64 = a.iter().zip(b).map(|(x, y)| (x - y).powi(2)).sum();
+        let den: f64 = b.iter().zip(base).map(|(x, y)| (x - y).powi(2)).sum();
+        (num / den).sqrt()
+    }
+
+    /// The deflection predicted for a move of the journal is the coupled solve's own at the
+    /// moved point to first order: on the 36 × 8 mixed elastic bearing (ε = 1, 100 rpm, the
+    /// journal moving; eq. 27 to 1e-12), for a move of position and velocity of 1e-3 of C and
+    /// C ω and of half of that, the prediction's error is a small fraction of the deflection's
+    /// change (bound 0.05; a zero or a wrong-signed response gives 1 or more) and falls at
+    /// least as the move (bound 0.6 for the halved move: an error of second order halves it
+    /// twice, one of first order not at all). Rigid, nothing is predicted and the deflection
+    /// is left alone. Measured: see the printed ratios.
+    #[test]
+    fn the_move_prediction_is_the_deflections_first_order_response() {
+        let mut m = model(true, true);
+        let c = m.core.params.clearance;
+        let omega = 100.0 * std::f64::consts::PI / 30.0;
+        let a = -std::f64::consts::FRAC_PI_2 + 20f64.to_radians();
+        let pos = [c * a.cos(), c * a.sin()];
+        let vel = [0.3 * c * omega, -0.2 * c * omega];
+        let base = solved(&mut m, pos, vel, omega);
+        let mut errors = [0.0; 2];
+        for (e, s) in errors.iter_mut().zip([1e-3, 0.5e-3]) {
+            let dpos = [s * c, -0.5 * s * c];
+            let dvel = [-s * c * omega, 0.7 * s * c * omega];
+            let moved = [pos[0] + dpos[0], pos[1] + dpos[1]];
+            let moved_vel = [vel[0] + dvel[0], vel[1] + dvel[1]];
+            let mut exact = base.clone();
+            let mut st = base.clone();
+            // The last solve, from which the prediction is made, is that of `base`.
+            let mut again = base.clone();
+            m.ws.solver
+                .evaluate(&m.core, &mut again, pos, vel, omega)
+                .unwrap();
+            let Model { core, ws, .. } = &mut m;
+            assert!(predict_move(
+                core,
+                &mut ws.solver,
+                &mut ws.jac,
+                &mut st,
+                omega,
+                dpos,
+                dvel
+            ));
+            ws.solver
+                .evaluate(core, &mut exact, moved, moved_vel, omega)
+                .unwrap();
+            *e = rel_to(&st.delta_e, &exact.delta_e, &base.delta_e);
+            let mut undone = st.clone();
+            unpredict_move(&ws.jac, &mut undone);
+            let back = rel_to(&undone.delta_e, &base.delta_e, &st.delta_e);
+            assert!(back < 1e-12, "undone to {back:.2e} of the prediction");
+        }
+        eprintln!(
+            "prediction error / deflection change: {:.2e} (move 1e-3), {:.2e} (5e-4)",
+            errors[0], errors[1]
+        );
+        assert!(errors[0] < 0.05, "{errors:?}");
+        assert!(errors[1] < 0.6 * errors[0], "{errors:?}");
+
+        let mut rigid = model(true, false);
+        let mut st = solved(&mut rigid, pos, vel, omega);
+        let before = st.delta_e.clone();
+        let Model { core, ws, .. } = &mut rigid;
+        let r = predict_move(core, &mut ws.solver, &mut ws.jac, &mut st, omega, pos, vel);
+        assert!(!r);
+        assert_eq!(st.delta_e, before);
     }
 
     #[test]

@@ -33,9 +33,10 @@
 //! up to `solver.max_internal_step`, so a long communication step costs what the physics needs.
 //!
 //! Work saved per step (docs/model.md §10): the lagged stiffness is refreshed from the
-//! accepted step end's own solve (no extra coupled solve), and the second stage's load–
+//! accepted step end's own solve (no extra coupled solve), the second stage's load–
 //! deformation iteration starts from a deflection extrapolated in time from the last two step
-//! starts.
+//! starts, and the step end's from the second stage's deflection moved to first order by the
+//! step's correction ([`predict_move`]).
 //!
 //! Between heat steps each journal stage sees the heat model's fields (viscosity, thermal
 //! growth) extrapolated to its time along the last heat step's rates ([`State::advance_fields`],
@@ -52,7 +53,9 @@
 use super::checks::{check_capacity, check_finite, check_load, check_speed};
 use super::error::{failed, invalid, Failure, ModelError};
 use super::forces::total_force;
-use super::jacobians::{damping, stiffness, stiffness_of_last_solve, store_damping};
+use super::jacobians::{
+    damping, predict_move, stiffness, stiffness_of_last_solve, store_damping, unpredict_move,
+};
 use super::state::{FilmForces, State, StepInputs, JACOBIAN_REFRESH};
 use super::stats::StepStats;
 use super::thermal_link::{commit_heat, heat_update, thermal_update};
@@ -254,8 +257,9 @@ fn advance_fixed(
 /// One ROS2 step of length h from st: on success the journal position and velocity of st are
 /// the step's result (time, forces and outputs not yet updated) and the scaled error estimate
 /// is returned with the damping of the iteration matrix (that of the start's film, or
-/// `w_damping` where given: see [`journal_until`]); the film of the workspace is that of the
-/// second stage (time t + h).
+/// `w_damping` where given: see [`journal_until`]) and the step's correction, its solution
+/// minus its second stage's point; the film of the workspace is that of the second stage
+/// (time t + h).
 #[allow(clippy::too_many_arguments)]
 fn ros2_attempt(
     core: &Core,
@@ -266,7 +270,7 @@ fn ros2_attempt(
     t_comm: f64,
     w_damping: Option<&Matrix2<f64>>,
     stats: &mut StepStats,
-) -> Result<(f64, Matrix2<f64>), ModelError> {
+) -> Result<(f64, Matrix2<f64>, Y), ModelError> {
     let p = &core.params;
     let m = p.journal_mass;
     let t0 = st.time;
@@ -316,7 +320,12 @@ fn ros2_attempt(
     check_journal(core, &y1, t0)?;
     st.pos = [y1[0], y1[1]];
     st.vel = [y1[2], y1[3]];
-    Ok((error_norm(&y0, &y1, &e, p.rtol, p.atol, p.atol_velocity), d))
+    let correction = [y1[0] - y2[0], y1[1] - y2[1], y1[2] - y2[2], y1[3] - y2[3]];
+    Ok((
+        error_norm(&y0, &y1, &e, p.rtol, p.atol, p.atol_velocity),
+        d,
+        correction,
+    ))
 }
 
 /// The warm start of the second stage's load–deformation iteration (at t + h): the
@@ -410,14 +419,36 @@ fn field_force_rate(
 }
 
 /// Film forces, damping and outputs at the end of an accepted step (st at its end time).
+/// With `correction` (the step's solution minus the point of the workspace's last solve, at
+/// the same time and speed: [`ros2_attempt`]'s) the solve starts from the deflection
+/// predicted for that move ([`predict_move`]), and once more from the last solve's own if
+/// that start does not converge.
 fn finish(
     core: &Core,
     ws: &mut Workspace,
     st: &mut State,
     omega: f64,
+    correction: Option<&Y>,
     stats: &mut StepStats,
 ) -> Result<(), ModelError> {
-    st.forces = ws.solver.evaluate(core, st, st.pos, st.vel, omega)?;
+    let predicted = correction.is_some_and(|c| {
+        predict_move(
+            core,
+            &mut ws.solver,
+            &mut ws.jac,
+            st,
+            omega,
+            [c[0], c[1]],
+            [c[2], c[3]],
+        )
+    });
+    ws.solver.coupling.predicted_start = predicted;
+    let mut f = ws.solver.evaluate(core, st, st.pos, st.vel, omega);
+    if f.is_err() && predicted {
+        unpredict_move(&ws.jac, st);
+        f = ws.solver.evaluate(core, st, st.pos, st.vel, omega);
+    }
+    st.forces = f?;
     stats.coupling_passes += u64::from(st.forces.coupling_iterations);
     store_damping(core, &mut ws.solver.film, &mut ws.jac, st);
     refresh_stiffness_at_end(core, ws, st, stats);
@@ -484,11 +515,12 @@ fn journal_until(
         // input jump): counted as forced. Only a failing solve at the minimum step fails.
         let forced = h <= p.min_internal_step * (1.0 + 1e-9);
         let attempt = ros2_attempt(core, ws, st, h, inputs, t_comm, w_damping.as_ref(), stats)
-            .and_then(|(err, d_used)| {
+            .and_then(|(err, d_used, correction)| {
                 if err <= 1.0 || forced {
                     st.time = if last { t_target } else { t0 + h };
                     if !(last && heat) {
-                        finish(core, ws, st, speed_at(inputs, t_comm, st.time), stats)?;
+                        let omega = speed_at(inputs, t_comm, st.time);
+                        finish(core, ws, st, omega, Some(&correction), stats)?;
                     }
                 }
                 Ok((err, d_used))
