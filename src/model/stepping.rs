@@ -885,6 +885,65 @@ mod tests {
         assert!((m.outputs().max_temperature - t).abs() < 1e-4, "{t}");
     }
 
+    /// The step end's solve from the deflection predicted for a correction, when that start
+    /// does not converge, is done once more from the last solve's own deflection, and then
+    /// ends as a solve without the prediction (to round-off: 1e-12 of the load). Mixed elastic 36 × 8 bearing,
+    /// isothermal, at its equilibrium at 100 rpm, the passes capped at 3; the "correction" a
+    /// bogus 0.3 C (its predicted deflection change hundreds of times the converged one), from
+    /// which 3 passes are shown not to converge.
+    #[test]
+    fn a_step_ends_solve_whose_predicted_start_fails_is_redone_from_the_last() {
+        let p = Params {
+            n_theta: 36,
+            n_z: 8,
+            thermal_on: false,
+            ..Params::default()
+        };
+        let mut m = Model::new(p).unwrap();
+        let w = 100.0 * std::f64::consts::PI / 30.0;
+        m.initialize_at_speed(0.0, 1000.0, w).unwrap();
+        m.core.params.max_coupling_iterations = 3;
+        let c = m.core.params.clearance;
+        let bogus: Y = [0.3 * c, -0.3 * c, 0.0, 0.0];
+        let mut stats = StepStats::default();
+        let Model {
+            core, ws, state, ..
+        } = &mut m;
+        let (mut with, mut without) = (state.clone(), state.clone());
+        // The prediction alone: the capped solve from it fails.
+        let mut alone = state.clone();
+        assert!(predict_move(
+            core,
+            &mut ws.solver,
+            &mut ws.jac,
+            &mut alone,
+            w,
+            [bogus[0], bogus[1]],
+            [0.0; 2]
+        ));
+        ws.solver.coupling.predicted_start = true;
+        let r = ws
+            .solver
+            .evaluate(core, &mut alone, state.pos, state.vel, w);
+        assert!(r.is_err(), "the bogus start converged: {r:?}");
+        // Each finish after a solve of the state's own point (the equilibrium's last solve).
+        let mut again = state.clone();
+        ws.solver
+            .evaluate(core, &mut again, state.pos, state.vel, w)
+            .unwrap();
+        finish(core, ws, &mut with, w, Some(&bogus), &mut stats).unwrap();
+        ws.solver
+            .evaluate(core, &mut again, state.pos, state.vel, w)
+            .unwrap();
+        finish(core, ws, &mut without, w, None, &mut stats).unwrap();
+        // The same solve to round-off (the prediction is undone by subtracting it again).
+        let (a, b) = (&with.forces, &without.forces);
+        assert_eq!(a.coupling_iterations, b.coupling_iterations);
+        for (x, y) in a.f_h.iter().chain(&a.f_c).zip(b.f_h.iter().chain(&b.f_c)) {
+            assert!((x - y).abs() <= 1e-12 * 1000.0, "{a:?} vs {b:?}");
+        }
+    }
+
     /// The fields' force rate of a 36 × 8 model (rough, heat model on; with or without the
     /// elastic shell) at its equilibrium at 1000 rpm under 1 kN (full film), with the viscosity
     /// of every cell at the ln η rate `ln_eta_rate` [1/s] after a heat step of `h` s: the rate,
