@@ -1411,6 +1411,43 @@ mod tests {
         }
     }
 
+    /// The symmetry check of the mirror split, on synthetic spectra of a shell's scale
+    /// (entries ~1e-15, as the kernel's [m/Pa]): exactly symmetric, and perturbed in one entry
+    /// by 1e-11 of the largest, they are accepted; perturbed by 1e-9 of it (in the real part,
+    /// breaking the mirror symmetry, or as an imaginary part, breaking the evenness in θ) they
+    /// are refused: the bound is 1e-10 of the largest entry, relative, whatever its scale.
+    #[test]
+    fn the_mirror_split_refuses_a_kernel_without_its_symmetries() {
+        let (nz, nh) = (5, 4);
+        let mut hat = vec![C64::new(0.0, 0.0); nz * nz * nh];
+        for k in 0..nz {
+            for eta in 0..nz {
+                for m in 0..nh {
+                    // Symmetric under (k, η) → (n_z−1−k, n_z−1−η): a function of |k − η| and
+                    // of k + η's distance from n_z − 1.
+                    let (d, s) = (k.abs_diff(eta), (k + eta).abs_diff(nz - 1));
+                    let v = 1e-15 / (1.0 + d as f64 + 0.1 * s as f64 + 0.3 * m as f64);
+                    hat[(k * nz + eta) * nh + m] = C64::new(v, 0.0);
+                }
+            }
+        }
+        assert!(mirror_spectra(&hat, nz, nh).is_ok());
+        let scale = 1e-15;
+        let entry = (nz + 3) * nh + 1; // (k, η) = (1, 3), not its own mirror
+        for (rel, ok) in [(1e-11, true), (1e-9, false)] {
+            for imaginary in [false, true] {
+                let mut h = hat.clone();
+                if imaginary {
+                    h[entry].im += rel * scale;
+                } else {
+                    h[entry].re += rel * scale;
+                }
+                let r = mirror_spectra(&h, nz, nh);
+                assert_eq!(r.is_ok(), ok, "deviation {rel:e}, imaginary {imaginary}");
+            }
+        }
+    }
+
     #[test]
     fn lame_constants_of_steel() {
         let (l, m) = lame_constants(210e9, 0.3);
