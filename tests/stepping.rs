@@ -97,7 +97,7 @@ fn solver_statistics_of_a_short_run_are_pinned() {
             kink_retries: 1,
             reynolds_solves: 265,
             coupling_passes: 260,
-            back_substitutions: 2422,
+            back_substitutions: 2384,
             stiffness_updates: 10,
             thermal_steps: 14,
             thermal_rejected: 0,

@@ -158,49 +158,16 @@ fn coupled_response(
     solver: &mut FilmSolver,
     jw: &mut JacobianWork,
 ) -> ([f64; 2], [f64; 2]) {
-    coupled_response_to(core, solver, jw, SENSITIVITY_RTOL)
-}
-
-/// [`coupled_response`] with the deflection change solved to the relative residual `rtol`.
-fn coupled_response_to(
-    core: &Core,
-    solver: &mut FilmSolver,
-    jw: &mut JacobianWork,
-    rtol: f64,
-) -> ([f64; 2], [f64; 2]) {
     let n = jw.dh.len();
-    let is_coupled = coupled(core, solver);
-    let film = &mut solver.film;
-    if is_coupled {
-        let shell = solver.elastic.as_ref().expect("checked by `coupled`");
-        // rhs = G(dp₀ + J dh_r)
-        pressure_response(film, &jw.dh_r, &mut jw.tmp);
-        for c in 0..n {
-            jw.tmp[c] += jw.dp0[c] + jw.dpc[c] * jw.dh_r[c];
-        }
-        shell.deflection(&jw.tmp, &mut jw.rhs);
-        let JacobianWork {
-            dpc,
-            rhs,
-            ddelta,
-            tmp,
-            gmres,
-            ..
-        } = jw;
-        gmres.solve(
-            |v, y| coupled_operator(film, shell, dpc, tmp, v, y),
-            |_| {},
-            rhs,
-            ddelta,
-            rtol,
-            KRYLOV_MAX,
-        );
+    if coupled(core, solver) {
+        coupled_deflection(solver, jw, SENSITIVITY_RTOL);
         for c in 0..n {
             jw.dh[c] = jw.dh_r[c] + jw.ddelta[c];
         }
     } else {
         jw.dh.copy_from_slice(&jw.dh_r);
     }
+    let film = &mut solver.film;
     pressure_response(film, &jw.dh, &mut jw.dp);
     for c in 0..n {
         jw.dp[c] += jw.dp0[c];
@@ -219,6 +186,36 @@ fn coupled_response_to(
         }
     }
     (fh, fc)
+}
+
+/// The deflection change dδ of the coupled first-order response into `jw.ddelta`: (I − G J) dδ
+/// = G(dp₀ + J dh_r) for `jw.dp0` and `jw.dh_r` at the last solve (`film_derivatives` done,
+/// the load–deformation coupling on), by GMRES to the relative residual `rtol`.
+fn coupled_deflection(solver: &mut FilmSolver, jw: &mut JacobianWork, rtol: f64) {
+    let film = &mut solver.film;
+    let shell = solver.elastic.as_ref().expect("checked by `coupled`");
+    // rhs = G(dp₀ + J dh_r)
+    pressure_response(film, &jw.dh_r, &mut jw.tmp);
+    for c in 0..jw.tmp.len() {
+        jw.tmp[c] += jw.dp0[c] + jw.dpc[c] * jw.dh_r[c];
+    }
+    shell.deflection(&jw.tmp, &mut jw.rhs);
+    let JacobianWork {
+        dpc,
+        rhs,
+        ddelta,
+        tmp,
+        gmres,
+        ..
+    } = jw;
+    gmres.solve(
+        |v, y| coupled_operator(film, shell, dpc, tmp, v, y),
+        |_| {},
+        rhs,
+        ddelta,
+        rtol,
+        KRYLOV_MAX,
+    );
 }
 
 /// Right-hand sides of the squeeze term of unit velocities (dir 0, 1) and of the Couette term
@@ -290,7 +287,7 @@ pub(crate) fn predict_move(
         }
     }
     solver.film.reynolds.solve_perturbation(&mut jw.dp0);
-    coupled_response_to(core, solver, jw, MOVE_RTOL);
+    coupled_deflection(solver, jw, MOVE_RTOL);
     for (d, &dd) in st.delta_e.iter_mut().zip(&jw.ddelta) {
         *d += dd;
     }
