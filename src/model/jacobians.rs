@@ -21,6 +21,7 @@ use super::film::FilmWork;
 use super::state::{FilmForces, State};
 use super::Core;
 use crate::elastic::ElasticShell;
+use crate::grid::Grid;
 use crate::linsolve::Gmres;
 use crate::reynolds::{couette_face, FilmCoeffs};
 use nalgebra::Matrix2;
@@ -218,27 +219,48 @@ fn coupled_deflection(solver: &mut FilmSolver, jw: &mut JacobianWork, rtol: f64)
     );
 }
 
-/// Right-hand sides of the squeeze term of unit velocities (dir 0, 1) and of the Couette term
-/// of a unit speed (dir 2) on the last solve's film, into `out`.
-fn velocity_seed(core: &Core, film: &FilmWork, dir: usize, out: &mut [f64]) {
+/// The rigid film change dh_r = −cosθ dx − sinθ dy of a journal move `dpos` [m] (h = C −
+/// x cosθ − y sinθ + …), into `out`.
+fn rigid_film_change(g: &Grid, dpos: [f64; 2], out: &mut [f64]) {
+    for k in 0..g.n_z {
+        for i in 0..g.n_theta {
+            out[g.idx(i, k)] = -g.cos[i] * dpos[0] - g.sin[i] * dpos[1];
+        }
+    }
+}
+
+/// The squeeze term's right-hand side of a journal velocity change `dvel` [m/s] on the last
+/// solve's film, into `out`: ∂h/∂t = −cosθ v_x − sinθ v_y and b = −area φ_c ∂h/∂t.
+fn squeeze_seed(core: &Core, film: &FilmWork, dvel: [f64; 2], out: &mut [f64]) {
     let g = &core.grid;
     let area = g.area();
-    let r_j = core.params.journal_radius();
+    let phi_c = &film.flow.phi_c;
     for k in 0..g.n_z {
         for i in 0..g.n_theta {
             let c = g.idx(i, k);
-            out[c] = match dir {
-                // ∂h/∂v_x = −cosθ, ∂h/∂v_y = −sinθ; b = −area φ_c ∂h/∂t.
-                0 => area * film.flow.phi_c[c] * g.cos[i],
-                1 => area * film.flow.phi_c[c] * g.sin[i],
-                // b's Couette part −(F_e − F_w) per unit ω (U = ω R_J, central faces).
-                _ => {
-                    let (w, e) = g.west_east(i);
-                    let (cw, ce) = (g.idx(w, k), g.idx(e, k));
-                    let f = &film.coeffs;
-                    -0.5 * r_j * g.dz * (couette_face(f, c, ce) - couette_face(f, cw, c))
-                }
-            };
+            out[c] = area * phi_c[c] * (g.cos[i] * dvel[0] + g.sin[i] * dvel[1]);
+        }
+    }
+}
+
+/// Right-hand sides of the squeeze term of unit velocities (dir 0, 1) and of the Couette term
+/// of a unit speed (dir 2) on the last solve's film, into `out`.
+fn velocity_seed(core: &Core, film: &FilmWork, dir: usize, out: &mut [f64]) {
+    match dir {
+        0 => return squeeze_seed(core, film, [1.0, 0.0], out),
+        1 => return squeeze_seed(core, film, [0.0, 1.0], out),
+        _ => {}
+    }
+    let g = &core.grid;
+    let r_j = core.params.journal_radius();
+    let f = &film.coeffs;
+    for k in 0..g.n_z {
+        for i in 0..g.n_theta {
+            let c = g.idx(i, k);
+            // b's Couette part −(F_e − F_w) per unit ω (U = ω R_J, central faces).
+            let (w, e) = g.west_east(i);
+            let (cw, ce) = (g.idx(w, k), g.idx(e, k));
+            out[c] = -0.5 * r_j * g.dz * (couette_face(f, c, ce) - couette_face(f, cw, c));
         }
     }
 }
@@ -273,19 +295,10 @@ pub(crate) fn predict_move(
     if !coupled(core, solver) {
         return false;
     }
-    let g = &core.grid;
     let u = omega * core.params.journal_radius();
     film_derivatives(core, &mut solver.film, jw, st, u);
-    let area = g.area();
-    let phi_c = &solver.film.flow.phi_c;
-    for k in 0..g.n_z {
-        for i in 0..g.n_theta {
-            let c = g.idx(i, k);
-            // h = C − x cosθ − y sinθ + …; the squeeze seeds of `velocity_seed`, combined.
-            jw.dh_r[c] = -g.cos[i] * dpos[0] - g.sin[i] * dpos[1];
-            jw.dp0[c] = area * phi_c[c] * (g.cos[i] * dvel[0] + g.sin[i] * dvel[1]);
-        }
-    }
+    rigid_film_change(&core.grid, dpos, &mut jw.dh_r);
+    squeeze_seed(core, &solver.film, dvel, &mut jw.dp0);
     solver.film.reynolds.solve_perturbation(&mut jw.dp0);
     coupled_deflection(solver, jw, MOVE_RTOL);
     for (d, &dd) in st.delta_e.iter_mut().zip(&jw.ddelta) {
@@ -390,17 +403,11 @@ pub(crate) fn stiffness_of_last_solve(
     st: &State,
     omega: f64,
 ) -> Matrix2<f64> {
-    let g = &core.grid;
     let u = omega * core.params.journal_radius();
     film_derivatives(core, &mut solver.film, jw, st, u);
     let mut k = Matrix2::zeros();
-    for dir in 0..2 {
-        for kz in 0..g.n_z {
-            for i in 0..g.n_theta {
-                // h = C − x cosθ − y sinθ + …
-                jw.dh_r[g.idx(i, kz)] = if dir == 0 { -g.cos[i] } else { -g.sin[i] };
-            }
-        }
+    for (dir, unit) in [[1.0, 0.0], [0.0, 1.0]].into_iter().enumerate() {
+        rigid_film_change(&core.grid, unit, &mut jw.dh_r);
         jw.dp0.iter_mut().for_each(|v| *v = 0.0);
         let (fh, fc) = coupled_response(core, solver, jw);
         k[(0, dir)] = fh[0] + fc[0];
