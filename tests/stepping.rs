@@ -90,19 +90,19 @@ fn solver_statistics_of_a_short_run_are_pinned() {
     assert_eq!(
         stats,
         StepStats {
-            steps_accepted: 52,
-            steps_rejected: 4,
+            steps_accepted: 49,
+            steps_rejected: 3,
             steps_failed: 0,
             steps_forced: 0,
             kink_retries: 1,
-            reynolds_solves: 265,
-            coupling_passes: 260,
-            back_substitutions: 2384,
-            stiffness_updates: 10,
-            thermal_steps: 14,
+            reynolds_solves: 259,
+            coupling_passes: 255,
+            back_substitutions: 2232,
+            stiffness_updates: 9,
+            thermal_steps: 16,
             thermal_rejected: 0,
-            thermal_solves: 28,
-            thermal_film_solves: 14,
+            thermal_solves: 32,
+            thermal_film_solves: 16,
         }
     );
 }

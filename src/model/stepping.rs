@@ -7,7 +7,9 @@
 //!   estimate and `solver.rtol`/`solver.atol`/`solver.atol_velocity`; the heat model takes its
 //!   own, usually longer, steps chosen from its own error estimate and `solver.thermal_atol`
 //!   ([`super::thermal_link::heat_update`]). The journal's steps end on the heat model's step
-//!   ends (synchronisation points), and both end on the communication point. A journal step
+//!   ends (synchronisation points), and both end on the communication point; a heat step short
+//!   of the communication point ends early, on the journal step after which the next one
+//!   would cross its proposed end, rather than cut that journal step ([`landing`]). A journal step
 //!   whose error estimate exceeds 1 is rejected and retried smaller, down to
 //!   `solver.min_internal_step`, where it is taken (counted as forced: the tolerance cannot be
 //!   met at that resolution, typically in the squeeze-film layer right after an input jump);
@@ -82,6 +84,41 @@ const SAFETY: f64 = 0.9;
 /// crossed the squeeze film's kink (a smooth change over one step moves the damping by
 /// percents, a cell turning from cavitated to pressurised by orders of magnitude).
 const KINK_RATIO: f64 = 10.0;
+
+/// The least fraction of its proposal a heat step keeps when it ends early, on the end of the
+/// journal step after which the next one would cross the heat step's proposed end (see
+/// [`landing`]): the heat step is then shorter than its proposal by less than one journal step
+/// and the journal's step is not cut. Above it, the journal's step is cut onto the proposed end
+/// instead (so that heat steps not much longer than a journal step are not halved).
+const EARLY_SYNC_KEEP: f64 = 0.75;
+
+/// How a journal step proposed from the present time meets its target.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Landing {
+    /// The proposal ends before the target; another step follows.
+    Through,
+    /// The step ends on the target (cut onto it, or stretched onto it rather than leave a
+    /// sliver of less than 1 % of the proposal).
+    Exact,
+    /// The step keeps its proposal and ends the journal's run short of the target: the target
+    /// is a heat synchronisation point that may come early, the next step would cross it, and
+    /// the step ends at or after `early_from`.
+    Early,
+}
+
+/// The [`Landing`] of a journal step of `proposed` [s] from `t` towards `t_target`;
+/// `early_from` is the earliest time at which the run may end short of the target (`None`:
+/// the target is a communication point, or the heat step is fixed, and is met exactly).
+fn landing(t: f64, proposed: f64, t_target: f64, early_from: Option<f64>) -> Landing {
+    let remaining = t_target - t;
+    if proposed >= 0.99 * remaining {
+        Landing::Exact
+    } else if 2.0 * proposed > remaining && early_from.is_some_and(|e| t + proposed >= e) {
+        Landing::Early
+    } else {
+        Landing::Through
+    }
+}
 
 /// The step-size factor for a scaled error estimate (order of the estimate: 1, so local
 /// error ∝ h²).
@@ -479,9 +516,11 @@ fn refresh_stiffness_at_end(
 }
 
 /// Error-controlled journal steps from st to `t_target` (a heat synchronisation point or the
-/// communication point). With `heat` the last step leaves the end-of-step solve to the heat
-/// update (which solves the film with the new temperatures); otherwise every step ends with
-/// forces, damping and outputs at its end.
+/// communication point), or with `early_from` (a heat synchronisation point before the
+/// communication point) to the end of the step at or after it from which the next step would
+/// cross the target ([`Landing::Early`]). With `heat` the last step leaves the end-of-step
+/// solve to the heat update (which solves the film with the new temperatures); otherwise every
+/// step ends with forces, damping and outputs at its end.
 #[allow(clippy::too_many_arguments)]
 fn journal_until(
     core: &Core,
@@ -493,19 +532,18 @@ fn journal_until(
     inputs: &StepInputs,
     t_comm: f64,
     stats: &mut StepStats,
+    early_from: Option<f64>,
 ) -> Result<(), ModelError> {
     let p = &core.params;
     let mut rejected = false;
     // The damping of the iteration matrix of a retry after the squeeze film's kink.
     let mut w_damping: Option<Matrix2<f64>> = None;
     while st.time < t_target {
-        let remaining = t_target - st.time;
         let proposed = st.h_next;
-        // The last step ends exactly on the target; a step that would leave a sliver of less
-        // than 1 % of itself is stretched onto it.
-        let last = proposed >= 0.99 * remaining;
-        let h = if last { remaining } else { proposed };
-        if !last && st.time + h <= st.time {
+        let landing = landing(st.time, proposed, t_target, early_from);
+        let (exact, last) = (landing == Landing::Exact, landing != Landing::Through);
+        let h = if exact { t_target - st.time } else { proposed };
+        if !exact && st.time + h <= st.time {
             return Err(resolution(st.time, h));
         }
         backup.copy_from(st);
@@ -517,7 +555,7 @@ fn journal_until(
         let attempt = ros2_attempt(core, ws, st, h, inputs, t_comm, w_damping.as_ref(), stats)
             .and_then(|(err, d_used, correction)| {
                 if err <= 1.0 || forced {
-                    st.time = if last { t_target } else { t0 + h };
+                    st.time = if exact { t_target } else { t0 + h };
                     if !(last && heat) {
                         let omega = speed_at(inputs, t_comm, st.time);
                         finish(core, ws, st, omega, Some(&correction), stats)?;
@@ -536,6 +574,9 @@ fn journal_until(
                 }
                 st.h_next = next_journal_step(p, h, err, rejected, last, proposed);
                 rejected = false;
+                if landing == Landing::Early {
+                    return Ok(());
+                }
             }
             Ok((err, d_used)) => {
                 // The squeeze film's kink: a step whose second stage pressed the journal into
@@ -640,7 +681,9 @@ fn step_adaptive(
         trial.h_heat_next = p.thermal_step;
     }
     if ws.thermal.is_none() {
-        journal_until(core, ws, trial, backup, t_end, false, inputs, t_comm, stats)?;
+        journal_until(
+            core, ws, trial, backup, t_end, false, inputs, t_comm, stats, None,
+        )?;
         trial.time = t_end;
         return Ok(());
     }
@@ -661,8 +704,11 @@ fn step_adaptive(
         }
         sync.copy_from(trial);
         let t0 = trial.time;
+        // A heat step short of the communication point may end early, on a journal step's
+        // end, rather than cut that step (the adaptive heat step only: the fixed one is fixed).
+        let early_from = (p.thermal_adaptive && !last).then_some(t0 + EARLY_SYNC_KEEP * h);
         let result = journal_until(
-            core, ws, trial, backup, t_target, true, inputs, t_comm, stats,
+            core, ws, trial, backup, t_target, true, inputs, t_comm, stats, early_from,
         )
         .and_then(|()| {
             trial.thermal_pending = trial.time - t0;
@@ -672,6 +718,12 @@ fn step_adaptive(
         });
         match result {
             Ok(err) if err <= 1.0 => {
+                // The step taken: h, or less if it ended early.
+                let h_taken = if trial.time < t_target {
+                    trial.time - t0
+                } else {
+                    h
+                };
                 let link = ws.thermal.as_ref().expect("heat model present");
                 commit_heat(link, trial);
                 store_damping(core, &mut ws.solver.film, &mut ws.jac, trial);
@@ -682,22 +734,27 @@ fn step_adaptive(
                 trial.f_fields = field_force_rate(core, ws, trial, backup, omega, stats)?;
                 stats.thermal_steps += 1;
                 if p.thermal_adaptive {
-                    trial.h_heat_next = next_heat_step(p, h, err, last, proposed);
+                    trial.h_heat_next = next_heat_step(p, h_taken, err, last, proposed);
                 }
             }
             Ok(err) => {
                 // The heat step's error is too large: redo the interval, journal included.
+                let h_taken = if trial.time < t_target {
+                    trial.time - t0
+                } else {
+                    h
+                };
                 let h_journal = trial.h_next;
                 trial.copy_from(sync);
                 trial.h_next = h_journal.min(h);
                 stats.thermal_rejected += 1;
-                trial.h_heat_next = h * step_factor(err).min(1.0);
+                trial.h_heat_next = h_taken * step_factor(err).min(1.0);
                 if trial.h_heat_next < p.min_internal_step {
                     return Err(failed(
                         t0,
                         Failure::StepSizeTooSmall {
                             journal: false,
-                            step: h,
+                            step: h_taken,
                             error: err,
                         },
                     ));
@@ -1360,6 +1417,29 @@ mod tests {
         // estimate, growth included.
         assert_eq!(next(1.005 * h, 1e-6, true, h), 1.005 * h * 4.0);
         assert_eq!(next(h, 0.25, true, h), h * 1.8);
+    }
+
+    /// A journal step's landing: on the target when its proposal reaches to within 1 % of it;
+    /// short of a heat synchronisation point that may come early when the next step would
+    /// cross it and the step ends at or after the earliest allowed end; otherwise through.
+    #[test]
+    fn a_journal_step_meets_its_target_by_the_landing_rule() {
+        let (t, target) = (1.0, 2.0);
+        // Reaches the target, or leaves less than 1 % of itself: exact, early or not.
+        for early in [None, Some(1.0)] {
+            assert_eq!(landing(t, 1.5, target, early), Landing::Exact);
+            assert_eq!(landing(t, 0.995, target, early), Landing::Exact);
+        }
+        // The next step would cross the target (2 h > remaining) and it ends late enough.
+        assert_eq!(landing(t, 0.6, target, Some(1.6)), Landing::Early);
+        assert_eq!(landing(t, 0.6, target, Some(1.5)), Landing::Early);
+        // Ends before the earliest allowed end: through (the next step is cut onto the target).
+        assert_eq!(landing(t, 0.6, target, Some(1.7)), Landing::Through);
+        // A communication point (no early end): through, then exact.
+        assert_eq!(landing(t, 0.6, target, None), Landing::Through);
+        // Two more steps fit: through whatever the earliest end.
+        assert_eq!(landing(t, 0.5, target, Some(1.0)), Landing::Through);
+        assert_eq!(landing(t, 0.4, target, Some(1.0)), Landing::Through);
     }
 
     /// The fixed-step scheme's sub-step after a failure doubles back to the internal step.
