@@ -298,18 +298,44 @@ impl BandCholesky {
             self.factored,
             "BandCholesky::solve_in_place before a successful factorize"
         );
+        assert_eq!(x.len(), self.n);
+        // The half-bandwidths of the usual grids (n_z) with the rows' length known to the
+        // compiler (unrolled, no bounds checks inside a row); the same operations in the same
+        // order as the general width, so the same result bit for bit.
+        match self.b {
+            8 => self.solve_rows::<8>(x),
+            12 => self.solve_rows::<12>(x),
+            16 => self.solve_rows::<16>(x),
+            24 => self.solve_rows::<24>(x),
+            32 => self.solve_rows::<32>(x),
+            _ => self.solve_rows::<0>(x),
+        }
+    }
+
+    /// The forward and backward substitutions, the full-width rows at the compile-time width B
+    /// (= b) when B > 0; the last rows (shorter than b) and B = 0 at the run-time width.
+    #[inline(always)]
+    fn solve_rows<const B: usize>(&self, x: &mut [f64]) {
         let (n, b, w) = (self.n, self.b, self.b + 1);
-        assert_eq!(x.len(), n);
+        debug_assert!(B == 0 || B == b);
         for &c in &self.free {
             let col = c * w;
             let m = b.min(n - 1 - c);
             let xc = x[c] * self.inv_diag[c];
             x[c] = xc;
-            for (xr, l) in x[c + 1..=c + m]
-                .iter_mut()
-                .zip(&self.band[col + 1..=col + m])
-            {
-                *xr -= l * xc;
+            if B > 0 && m == B {
+                let l: &[f64; B] = self.band[col + 1..col + 1 + B].try_into().unwrap();
+                let xr: &mut [f64; B] = (&mut x[c + 1..c + 1 + B]).try_into().unwrap();
+                for j in 0..B {
+                    xr[j] -= l[j] * xc;
+                }
+            } else {
+                for (xr, l) in x[c + 1..=c + m]
+                    .iter_mut()
+                    .zip(&self.band[col + 1..=col + m])
+                {
+                    *xr -= l * xc;
+                }
             }
         }
         for &c in self.free.iter().rev() {
@@ -322,7 +348,11 @@ impl BandCholesky {
             // x[c + 1], solved the row before, enters last: the inner product of the rows
             // further on runs while it is being solved (the rows' chain of dependence is
             // then one multiply–add long, not the whole sum's).
-            let s = band_dot(&self.band[col + 2..=col + m], &x[c + 2..=c + m]);
+            let s = if B > 1 && m == B {
+                band_dot(&self.band[col + 2..col + 1 + B], &x[c + 2..c + 1 + B])
+            } else {
+                band_dot(&self.band[col + 2..=col + m], &x[c + 2..=c + m])
+            };
             x[c] = (x[c] - s - self.band[col + 1] * x[c + 1]) * self.inv_diag[c];
         }
     }
@@ -738,6 +768,55 @@ mod tests {
                 Err(SolveError::NotPositiveDefinite),
                 "{bad}"
             );
+        }
+    }
+
+    /// The band solve at the widths compiled for a fixed row length (8, 12, 16, 24, 32) gives
+    /// the general width's result bit for bit, and solves the system (a band matrix with
+    /// identity rows, as the Reynolds matrix's cavitated cells, and rows at the end shorter
+    /// than the band); 10 takes the general width.
+    #[test]
+    fn band_solve_at_the_compiled_widths_is_the_general_one() {
+        for b in [8, 10, 12, 16, 24, 32] {
+            let n = 5 * b + 3;
+            let ident: Vec<usize> = (0..n).filter(|r| r % 7 == 3).collect();
+            let mut a = vec![vec![0.0; n]; n];
+            for r in 0..n {
+                for c in r.saturating_sub(b)..r {
+                    if !ident.contains(&r) && !ident.contains(&c) {
+                        let v = ((r * 7 + c * 3) % 5) as f64 * 0.1 - 0.2;
+                        a[r][c] = v;
+                        a[c][r] = v;
+                    }
+                }
+            }
+            let mut bc = BandCholesky::new(n, b);
+            for r in 0..n {
+                a[r][r] = if ident.contains(&r) {
+                    1.0
+                } else {
+                    1.0 + a[r].iter().map(|v| v.abs()).sum::<f64>()
+                };
+                if ident.contains(&r) {
+                    bc.set_identity(r);
+                    continue;
+                }
+                for c in r.saturating_sub(b)..=r {
+                    bc.set(r, c, a[r][c]);
+                }
+            }
+            bc.factorize().unwrap();
+            let x: Vec<f64> = (0..n).map(|i| (i as f64 * 0.7).cos()).collect();
+            let y: Vec<f64> = (0..n)
+                .map(|r| (0..n).map(|c| a[r][c] * x[c]).sum())
+                .collect();
+            let (mut fixed, mut general) = (y.clone(), y);
+            bc.solve_in_place(&mut fixed);
+            bc.solve_rows::<0>(&mut general);
+            for i in 0..n {
+                assert_eq!(fixed[i].to_bits(), general[i].to_bits(), "b {b}, row {i}");
+                assert!((fixed[i] - x[i]).abs() < 1e-12, "b {b}, row {i}");
+            }
         }
     }
 
