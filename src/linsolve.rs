@@ -706,37 +706,13 @@ mod tests {
         // Identity rows at both ends and inside; then only inside, so that the first and the
         // last row (no band below it) are free.
         for ident in [&[0usize, 9, 22][..], &[9, 10]] {
-            let mut a = vec![vec![0.0; n]; n];
-            for r in 0..n {
-                for c in r.saturating_sub(b)..r {
-                    if !ident.contains(&r) && !ident.contains(&c) {
-                        let v = ((r * 7 + c * 3) % 5) as f64 * 0.1 - 0.2;
-                        a[r][c] = v;
-                        a[c][r] = v;
-                    }
-                }
-            }
-            for r in 0..n {
-                a[r][r] = if ident.contains(&r) {
-                    1.0
-                } else {
-                    1.0 + a[r].iter().map(|v| v.abs()).sum::<f64>()
-                };
-            }
+            let a = band_test_matrix(n, b, ident);
             let mut bc = BandCholesky::new(n, b);
             assert_eq!(bc.n(), n);
             for round in 0..2 {
                 // The second round re-uses the storage of the first (clear, then set anew).
                 bc.clear();
-                for r in 0..n {
-                    if ident.contains(&r) {
-                        bc.set_identity(r);
-                        continue;
-                    }
-                    for c in r.saturating_sub(b)..=r {
-                        bc.set(r, c, a[r][c]);
-                    }
-                }
+                set_band(&mut bc, &a, b, ident);
                 bc.factorize().unwrap();
                 let x: Vec<f64> = (0..n)
                     .map(|i| (i as f64 * 0.7 + round as f64).cos())
@@ -771,6 +747,42 @@ mod tests {
         }
     }
 
+    /// A symmetric, diagonally dominant n × n matrix of half-bandwidth b (dense, for the
+    /// reference products) whose rows and columns `ident` are those of the identity.
+    fn band_test_matrix(n: usize, b: usize, ident: &[usize]) -> Vec<Vec<f64>> {
+        let mut a = vec![vec![0.0; n]; n];
+        for r in 0..n {
+            for c in r.saturating_sub(b)..r {
+                if !ident.contains(&r) && !ident.contains(&c) {
+                    let v = ((r * 7 + c * 3) % 5) as f64 * 0.1 - 0.2;
+                    a[r][c] = v;
+                    a[c][r] = v;
+                }
+            }
+        }
+        for r in 0..n {
+            a[r][r] = if ident.contains(&r) {
+                1.0
+            } else {
+                1.0 + a[r].iter().map(|v| v.abs()).sum::<f64>()
+            };
+        }
+        a
+    }
+
+    /// The lower band of `a` into `bc`, the rows `ident` as identity rows.
+    fn set_band(bc: &mut BandCholesky, a: &[Vec<f64>], b: usize, ident: &[usize]) {
+        for r in 0..a.len() {
+            if ident.contains(&r) {
+                bc.set_identity(r);
+                continue;
+            }
+            for c in r.saturating_sub(b)..=r {
+                bc.set(r, c, a[r][c]);
+            }
+        }
+    }
+
     /// The band solve at the widths compiled for a fixed row length (8, 12, 16, 24, 32) gives
     /// the general width's result bit for bit, and solves the system (a band matrix with
     /// identity rows, as the Reynolds matrix's cavitated cells, and rows at the end shorter
@@ -780,31 +792,9 @@ mod tests {
         for b in [8, 10, 12, 16, 24, 32] {
             let n = 5 * b + 3;
             let ident: Vec<usize> = (0..n).filter(|r| r % 7 == 3).collect();
-            let mut a = vec![vec![0.0; n]; n];
-            for r in 0..n {
-                for c in r.saturating_sub(b)..r {
-                    if !ident.contains(&r) && !ident.contains(&c) {
-                        let v = ((r * 7 + c * 3) % 5) as f64 * 0.1 - 0.2;
-                        a[r][c] = v;
-                        a[c][r] = v;
-                    }
-                }
-            }
+            let a = band_test_matrix(n, b, &ident);
             let mut bc = BandCholesky::new(n, b);
-            for r in 0..n {
-                a[r][r] = if ident.contains(&r) {
-                    1.0
-                } else {
-                    1.0 + a[r].iter().map(|v| v.abs()).sum::<f64>()
-                };
-                if ident.contains(&r) {
-                    bc.set_identity(r);
-                    continue;
-                }
-                for c in r.saturating_sub(b)..=r {
-                    bc.set(r, c, a[r][c]);
-                }
-            }
+            set_band(&mut bc, &a, b, &ident);
             bc.factorize().unwrap();
             let x: Vec<f64> = (0..n).map(|i| (i as f64 * 0.7).cos()).collect();
             let y: Vec<f64> = (0..n)
