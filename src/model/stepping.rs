@@ -120,6 +120,17 @@ fn landing(t: f64, proposed: f64, t_target: f64, early_from: Option<f64>) -> Lan
     }
 }
 
+/// The heat step taken from `t0` to `t` towards its target `t_target` = t0 + h: h when it
+/// reached the target (h itself, not the difference of the times, which can differ from it by
+/// round-off), t − t0 when it ended early ([`Landing::Early`]).
+fn heat_step_taken(t0: f64, t: f64, t_target: f64, h: f64) -> f64 {
+    if t < t_target {
+        t - t0
+    } else {
+        h
+    }
+}
+
 /// The step-size factor for a scaled error estimate (order of the estimate: 1, so local
 /// error ∝ h²).
 fn step_factor(err: f64) -> f64 {
@@ -718,12 +729,7 @@ fn step_adaptive(
         });
         match result {
             Ok(err) if err <= 1.0 => {
-                // The step taken: h, or less if it ended early.
-                let h_taken = if trial.time < t_target {
-                    trial.time - t0
-                } else {
-                    h
-                };
+                let h_taken = heat_step_taken(t0, trial.time, t_target, h);
                 let link = ws.thermal.as_ref().expect("heat model present");
                 commit_heat(link, trial);
                 store_damping(core, &mut ws.solver.film, &mut ws.jac, trial);
@@ -739,11 +745,7 @@ fn step_adaptive(
             }
             Ok(err) => {
                 // The heat step's error is too large: redo the interval, journal included.
-                let h_taken = if trial.time < t_target {
-                    trial.time - t0
-                } else {
-                    h
-                };
+                let h_taken = heat_step_taken(t0, trial.time, t_target, h);
                 let h_journal = trial.h_next;
                 trial.copy_from(sync);
                 trial.h_next = h_journal.min(h);
@@ -1440,6 +1442,18 @@ mod tests {
         // Two more steps fit: through whatever the earliest end.
         assert_eq!(landing(t, 0.5, target, Some(1.0)), Landing::Through);
         assert_eq!(landing(t, 0.4, target, Some(1.0)), Landing::Through);
+    }
+
+    /// The heat step taken: its proposal itself when it reached its target (0.1 + 0.2 − 0.1 is
+    /// not 0.2 in binary floating point, so the difference of the times would not do), the
+    /// difference of the times when it ended early.
+    #[test]
+    fn the_heat_step_taken_is_the_proposal_or_what_was_covered() {
+        let (t0, h) = (0.1, 0.2);
+        let target = t0 + h;
+        assert_ne!(target - t0, h);
+        assert_eq!(heat_step_taken(t0, target, target, h), h);
+        assert_eq!(heat_step_taken(t0, 0.25, target, h), 0.25 - t0);
     }
 
     /// The fixed-step scheme's sub-step after a failure doubles back to the internal step.
