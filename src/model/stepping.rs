@@ -707,7 +707,7 @@ fn step_adaptive(
             p.thermal_step
         };
         let remaining = t_end - trial.time;
-        let last = proposed >= 0.99 * remaining;
+        let last = landing(trial.time, proposed, t_end, None) == Landing::Exact;
         let h = if last { remaining } else { proposed };
         let t_target = if last { t_end } else { trial.time + h };
         if t_target <= trial.time {
