@@ -872,23 +872,46 @@ impl ReynoldsSolver {
     /// `dh`, from the map stored by the last [`ReynoldsSolver::linearize`].
     pub fn linearized_rhs(&self, dh: &[f64], r: &mut [f64]) {
         let g = &self.grid;
-        let nt = g.n_theta;
-        let nz = g.n_z;
+        let (nt, nz) = (g.n_theta, g.n_z);
+        assert!(
+            dh.len() == nt * nz && r.len() == nt * nz,
+            "linearized_rhs: lengths"
+        );
         r.iter_mut().for_each(|v| *v = 0.0);
+        // Row by row: the east faces along the row, then the north faces to the next row, then
+        // the periodic face's share of the row's first cell. Each cell's terms arrive in the
+        // order of a cell-by-cell sweep (west face, own east face and diagonal, own north
+        // face, the periodic face last for the first cell), so the sums are the same bit for
+        // bit; split so, the row loops have no bounds checks and the north faces vectorise.
         for k in 0..nz {
-            for i in 0..nt {
-                let c = i + nt * k;
-                let ce = if i + 1 == nt { c + 1 - nt } else { c + 1 };
-                let t = self.lin_ec[c] * dh[c] + self.lin_ee[c] * dh[ce];
-                r[c] -= t + self.lin_d[c] * dh[c];
-                r[ce] += t;
-                if k + 1 < nz {
-                    let cn = c + nt;
-                    let t = self.lin_nc[c] * dh[c] + self.lin_nn[c] * dh[cn];
-                    r[c] -= t;
-                    r[cn] += t;
+            let row = k * nt..(k + 1) * nt;
+            let (ec, ee, d) = (
+                &self.lin_ec[row.clone()],
+                &self.lin_ee[row.clone()],
+                &self.lin_d[row.clone()],
+            );
+            let dr = &dh[row.clone()];
+            let (done, next) = r.split_at_mut((k + 1) * nt);
+            let rr = &mut done[k * nt..];
+            for i in 0..nt - 1 {
+                let t = ec[i] * dr[i] + ee[i] * dr[i + 1];
+                rr[i] -= t + d[i] * dr[i];
+                rr[i + 1] += t;
+            }
+            let l = nt - 1;
+            let t_wrap = ec[l] * dr[l] + ee[l] * dr[0];
+            rr[l] -= t_wrap + d[l] * dr[l];
+            if k + 1 < nz {
+                let (nc, nn) = (&self.lin_nc[row.clone()], &self.lin_nn[row]);
+                let dn = &dh[(k + 1) * nt..(k + 2) * nt];
+                let rn = &mut next[..nt];
+                for i in 0..nt {
+                    let t = nc[i] * dr[i] + nn[i] * dn[i];
+                    rr[i] -= t;
+                    rn[i] += t;
                 }
             }
+            rr[0] += t_wrap;
         }
     }
 
