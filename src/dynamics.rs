@@ -1,13 +1,17 @@
 //! Journal equations of motion (docs/model.md §10, paper eq. 17 and 24–26).
 //!
 //! m ẍ = F_h,x + F_c,x + W_x,  m ÿ = F_h,y + F_c,y + W_y, as a first-order system in
-//! y = (x, y, ẋ, ẏ). Three integrators:
+//! y = (x, y, ẋ, ẏ). Four integrators:
 //! - [`rk4_step`]: classical RK4 (the paper's), explicit; its stability limit is set by the
 //!   squeeze-film damping c/m, which grows like (1−ε²)^(−5/2) towards contact.
 //! - [`linearly_implicit_step`]: the linearly implicit (Rosenbrock) Euler method
 //!   (I − Δt J) Δy = Δt f(y), J = [[0, I], [K/m, D/m]], with D = ∂F/∂v (exact for the fluid film
 //!   at a fixed cavitation set: the squeeze term is linear in v) and K = ∂F/∂x (lagged).
 //!   L-stable, first order; verified against RK4 at small steps in the tests.
+//! - [`Ros34pw2`]: the four-stage, third-order W-method ROS34PW2 of Rang and Angermann (BIT
+//!   45, 2005), stiffly accurate and L-stable, with an embedded second-order solution: the
+//!   default error-controlled integrator. [`Rosenbrock`] steps either W-method through one
+//!   interface.
 //! - [`Ros2`]: the two-stage Rosenbrock method ROS2 of Verwer, Spee, Blom and Hundsdorfer
 //!   (SIAM J. Sci. Comput. 20, 1999), γ = 1 + 1/√2:
 //!   (I − γhJ) k₁ = f(t, y) + γh f_t,  (I − γhJ) k₂ = f(t + h, y + h k₁) − 2k₁ − γh f_t,
@@ -125,6 +129,187 @@ impl Ros2 {
             std::array::from_fn(|i| y[i] + h * (1.5 * k1[i] + 0.5 * k2[i])),
             std::array::from_fn(|i| 0.5 * h * (k1[i] + k2[i])),
         )
+    }
+}
+
+/// γ of ROS34PW2 (Rang and Angermann 2005).
+pub const ROS34PW2_GAMMA: f64 = 4.358_665_215_084_59e-1;
+
+/// α_ij of ROS34PW2 (row i = stage, j < i): stage i's argument y + h Σ α_ij k_j.
+const ROS34PW2_ALPHA: [[f64; 3]; 4] = [
+    [0.0, 0.0, 0.0],
+    [8.717_330_430_169_18e-1, 0.0, 0.0],
+    [8.445_706_001_536_942e-1, -1.129_906_423_648_418_5e-1, 0.0],
+    [0.0, 0.0, 1.0],
+];
+
+/// γ_ij of ROS34PW2 (j < i; the diagonal is [`ROS34PW2_GAMMA`]).
+const ROS34PW2_G: [[f64; 3]; 4] = [
+    [0.0, 0.0, 0.0],
+    [-8.717_330_430_169_18e-1, 0.0, 0.0],
+    [-9.033_805_701_304_408e-1, 5.418_067_238_809_533e-2, 0.0],
+    [
+        2.421_238_070_609_534_6e-1,
+        -1.223_250_583_904_514_7,
+        5.452_602_553_351_021e-1,
+    ],
+];
+
+/// Weights of ROS34PW2's third-order solution.
+const ROS34PW2_B: [f64; 4] = [
+    2.421_238_070_609_534_6e-1,
+    -1.223_250_583_904_514_7,
+    1.545_260_255_335_102,
+    4.358_665_215_084_59e-1,
+];
+
+/// Weights of ROS34PW2's embedded second-order solution.
+const ROS34PW2_B_EMBEDDED: [f64; 4] = [
+    3.781_090_314_581_937e-1,
+    -9.604_229_221_242_318e-2,
+    0.5,
+    2.179_332_607_542_295e-1,
+];
+
+/// One ROS34PW2 step of length h (Rang and Angermann, BIT Numer. Math. 45, 2005): four
+/// stages, third order for *any* matrix J (a W-method, like [`Ros2`]), stiffly accurate
+/// (b_i = α_4i + γ_4i) and L-stable; its embedded solution is of second order (stability
+/// function at z → −∞: −0.478). In the form of Hairer and Wanner (Solving ODEs II, §IV.7) with
+/// k in units of y':
+/// (I − γhJ) k_i = f(t + c_i h, y + h Σ_{j<i} α_ij k_j) + hJ Σ_{j<i} γ_ij k_j + γ_i h f_t,
+/// c_i = Σ_j α_ij, γ_i = γ + Σ_j γ_ij, y₁ = y + h Σ b_i k_i; the estimate h Σ (b_i − b̂_i) k_i.
+/// The stages' times: 0, 0.872 h, 0.732 h, h.
+pub struct Ros34pw2 {
+    lu: LU<f64, U4, U4>,
+    j: Matrix4<f64>,
+    h: f64,
+}
+
+impl Ros34pw2 {
+    /// Factorises I − γhJ, J = [[0, I], [K/m, D/m]]; None if it is singular.
+    pub fn new(k: &Matrix2<f64>, d: &Matrix2<f64>, m: f64, h: f64) -> Option<Ros34pw2> {
+        let j = jacobian(k, d, m);
+        let lu = (Matrix4::<f64>::identity() - j * (ROS34PW2_GAMMA * h)).lu();
+        if !lu.is_invertible() {
+            return None;
+        }
+        Some(Ros34pw2 { lu, j, h })
+    }
+
+    /// Stage i's time as a fraction of the step, c_i.
+    pub fn c(i: usize) -> f64 {
+        ROS34PW2_ALPHA[i].iter().sum()
+    }
+
+    /// Stage i's argument y + h Σ_{j<i} α_ij k_j (ks[j] for j < i).
+    pub fn point(&self, i: usize, y: &Y, ks: &[Y; 4]) -> Y {
+        let a = &ROS34PW2_ALPHA[i];
+        std::array::from_fn(|c| y[c] + self.h * (0..i).map(|j| a[j] * ks[j][c]).sum::<f64>())
+    }
+
+    /// k_i from f_i = f(t + c_i h, stage i's point), ft = ∂f/∂t at fixed y and ks[j], j < i.
+    pub fn stage(&self, i: usize, fi: &Y, ks: &[Y; 4], ft: &Y) -> Option<Y> {
+        let g = &ROS34PW2_G[i];
+        let s = Vector4::from_fn(|c, _| (0..i).map(|j| g[j] * ks[j][c]).sum::<f64>());
+        let js = self.j * s * self.h;
+        let gh = (ROS34PW2_GAMMA + g.iter().sum::<f64>()) * self.h;
+        let x = self
+            .lu
+            .solve(&Vector4::from_fn(|c, _| fi[c] + js[c] + gh * ft[c]))?;
+        Some([x[0], x[1], x[2], x[3]])
+    }
+
+    /// The third-order solution and the local error estimate (its difference from the
+    /// embedded second-order solution).
+    pub fn solution(&self, y: &Y, ks: &[Y; 4]) -> (Y, Y) {
+        let h = self.h;
+        let sum = |w: &dyn Fn(usize) -> f64, c: usize| (0..4).map(|i| w(i) * ks[i][c]).sum::<f64>();
+        (
+            std::array::from_fn(|c| y[c] + h * sum(&|i| ROS34PW2_B[i], c)),
+            std::array::from_fn(|c| h * sum(&|i| ROS34PW2_B[i] - ROS34PW2_B_EMBEDDED[i], c)),
+        )
+    }
+}
+
+/// Which error-controlled Rosenbrock W-method advances the journal.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Method {
+    /// [`Ros2`]: two stages, second order, first-order estimate.
+    Ros2,
+    /// [`Ros34pw2`]: four stages, third order, second-order estimate.
+    Ros34pw2,
+}
+
+/// One step of either W-method through one interface: stage 0 at the step's start, the
+/// stages after it at t + c_i h (the last at t + h), each from the ones before.
+pub enum Rosenbrock {
+    Ros2(Ros2),
+    Ros34pw2(Ros34pw2),
+}
+
+impl Rosenbrock {
+    /// The iteration matrix of `method` factorised for step h; None if it is singular.
+    pub fn new(
+        method: Method,
+        k: &Matrix2<f64>,
+        d: &Matrix2<f64>,
+        m: f64,
+        h: f64,
+    ) -> Option<Rosenbrock> {
+        match method {
+            Method::Ros2 => Ros2::new(k, d, m, h).map(Rosenbrock::Ros2),
+            Method::Ros34pw2 => Ros34pw2::new(k, d, m, h).map(Rosenbrock::Ros34pw2),
+        }
+    }
+
+    /// Number of stages (each but the first evaluates f anew).
+    pub fn stages(&self) -> usize {
+        match self {
+            Rosenbrock::Ros2(_) => 2,
+            Rosenbrock::Ros34pw2(_) => 4,
+        }
+    }
+
+    /// Order of the embedded solution: the local error estimate is O(h^(order + 1)).
+    pub fn estimate_order(method: Method) -> u32 {
+        match method {
+            Method::Ros2 => 1,
+            Method::Ros34pw2 => 2,
+        }
+    }
+
+    /// Stage i's time as a fraction of the step (1 for the last stage of both methods).
+    pub fn c(&self, i: usize) -> f64 {
+        match self {
+            Rosenbrock::Ros2(_) => [0.0, 1.0][i],
+            Rosenbrock::Ros34pw2(_) => Ros34pw2::c(i),
+        }
+    }
+
+    /// Stage i's argument from y and the stages before it.
+    pub fn point(&self, i: usize, y: &Y, ks: &[Y; 4]) -> Y {
+        match self {
+            Rosenbrock::Ros2(_) if i == 0 => *y,
+            Rosenbrock::Ros2(r) => r.stage2_point(y, &ks[0]),
+            Rosenbrock::Ros34pw2(r) => r.point(i, y, ks),
+        }
+    }
+
+    /// k_i from f at stage i's point and time.
+    pub fn stage(&self, i: usize, fi: &Y, ks: &[Y; 4], ft: &Y) -> Option<Y> {
+        match self {
+            Rosenbrock::Ros2(r) if i == 0 => r.stage1(fi, ft),
+            Rosenbrock::Ros2(r) => r.stage2(fi, &ks[0], ft),
+            Rosenbrock::Ros34pw2(r) => r.stage(i, fi, ks, ft),
+        }
+    }
+
+    /// The step's solution and its local error estimate.
+    pub fn solution(&self, y: &Y, ks: &[Y; 4]) -> (Y, Y) {
+        match self {
+            Rosenbrock::Ros2(r) => r.solution(y, &ks[0], &ks[1]),
+            Rosenbrock::Ros34pw2(r) => r.solution(y, ks),
+        }
     }
 }
 
@@ -343,6 +528,212 @@ mod tests {
         };
         assert!(run(true) < 1e-6, "{}", run(true));
         assert!(run(false) > 1e-2, "{}", run(false));
+    }
+
+    /// One step of `method` through [`Rosenbrock`] of y' = f(t, y) with f_t = `ft`.
+    fn rosw_step(
+        method: Method,
+        (km, dm, m): (&Matrix2<f64>, &Matrix2<f64>, f64),
+        f: &dyn Fn(f64, &Y) -> Y,
+        ft: &Y,
+        t: f64,
+        y: &Y,
+        h: f64,
+    ) -> (Y, Y) {
+        let r = Rosenbrock::new(method, km, dm, m, h).unwrap();
+        let mut ks = [[0.0; 4]; 4];
+        for i in 0..r.stages() {
+            let yi = r.point(i, y, &ks);
+            ks[i] = r.stage(i, &f(t + r.c(i) * h, &yi), &ks, ft).unwrap();
+        }
+        r.solution(y, &ks)
+    }
+
+    /// The oscillator of `run_ros2` by ROS34PW2 with the Jacobian given: y(1).
+    fn run_ros34(n: usize, c: f64, jk: f64, jc: f64) -> Y {
+        let (m, k) = (2.0, 50.0);
+        let dt = 1.0 / n as f64;
+        let f = |_t: f64, y: &Y| {
+            [
+                y[2],
+                y[3],
+                (-k * y[0] - c * y[2]) / m,
+                (-k * y[1] - c * y[3]) / m,
+            ]
+        };
+        let (km, dm) = (
+            Matrix2::new(-jk, 0.0, 0.0, -jk),
+            Matrix2::new(-jc, 0.0, 0.0, -jc),
+        );
+        let mut y = [1.0, 1.0, 0.0, 0.0];
+        for i in 0..n {
+            let t = i as f64 * dt;
+            y = rosw_step(Method::Ros34pw2, (&km, &dm, m), &f, &[0.0; 4], t, &y, dt).0;
+        }
+        y
+    }
+
+    #[test]
+    fn ros34pw2_is_third_order_with_any_jacobian() {
+        let (m, c, k) = (2.0, 0.6, 50.0);
+        let ex = exact(1.0, m, c, k);
+        // Exact J, no J at all, and a J 3x too stiff: third order in each case (ratio 8 per
+        // halving; 7 allows for the next term), the W-method property the lagged stiffness
+        // relies on. Without the hJ Σ γ_ij k_j terms it is of first order (ratio 2, measured,
+        // even with the exact J).
+        for (jk, jc) in [(k, c), (0.0, 0.0), (3.0 * k, 3.0 * c)] {
+            let e: Vec<f64> = [100, 200, 400]
+                .iter()
+                .map(|&n| (run_ros34(n, c, jk, jc)[0] - ex).abs())
+                .collect();
+            assert!(
+                e[0] / e[1] > 7.0 && e[1] / e[2] > 7.0,
+                "J ({jk}, {jc}): {e:?}"
+            );
+        }
+        // L-stable: very stiff damping (c/m = 1e7 /s) at 1e4 x RK4's step limit stays bounded.
+        let y = run_ros34(100, 2e7, k, 2e7);
+        assert!(y.iter().all(|v| v.is_finite() && v.abs() <= 1.0), "{y:?}");
+    }
+
+    #[test]
+    fn ros34pw2_error_estimate_is_third_order_in_the_step() {
+        // The estimate of one step from the oscillator's initial state scales like h^3 (the
+        // local error of the embedded second-order solution): the step-size rule's exponent
+        // -1/3 rests on it.
+        let (m, c, k) = (2.0, 0.6, 50.0);
+        let (km, dm) = (
+            Matrix2::new(-k, 0.0, 0.0, -k),
+            Matrix2::new(-c, 0.0, 0.0, -c),
+        );
+        let y = [1.0, 1.0, 0.0, 0.0];
+        let f = |_t: f64, y: &Y| {
+            [
+                y[2],
+                y[3],
+                (-k * y[0] - c * y[2]) / m,
+                (-k * y[1] - c * y[3]) / m,
+            ]
+        };
+        let est = |h: f64| {
+            let (y1, e) = rosw_step(Method::Ros34pw2, (&km, &dm, m), &f, &[0.0; 4], 0.0, &y, h);
+            error_norm(&y, &y1, &e, 0.0, 1.0, 1.0)
+        };
+        let (a, b) = (est(1e-3), est(5e-4));
+        assert!((a / b - 8.0).abs() < 0.2, "{a} {b}");
+    }
+
+    /// y' = λy in the velocity, one step: the solution is R(hλ) y and the embedded one
+    /// R̂(hλ) y, with R(z) = 1 + z bᵀ(I − zB)⁻¹𝟙, B = (α_ij + γ_ij) and b̂ for R̂, evaluated
+    /// from the published coefficients (Rang and Angermann 2005) as a matrix expression,
+    /// independently of the stage recursion: R(−1) = 0.361424, R(−10) = −0.127961,
+    /// R(−10⁴) = −2.868e−4 (L-stable: R(∞) = 0), R̂(−10⁴) = −0.478307. Tolerance 1e-12
+    /// relative: round-off of the 4 × 4 solves.
+    #[test]
+    fn ros34pw2_step_is_its_stability_function() {
+        let m = 3.0;
+        for (z, r_expect, r_embedded) in [
+            (-1.0, 0.361_423_808_431_126_54, 0.348_043_568_665_882_5),
+            (-10.0, -0.127_960_951_390_990_73, -0.385_377_361_437_529_76),
+            (-1e4, -2.867_752_730_815_187_3e-4, -0.478_307_453_134_866_56),
+        ] {
+            let h = 0.1;
+            let lambda = z / h;
+            let d = Matrix2::new(m * lambda, 0.0, 0.0, m * lambda);
+            let f = |_t: f64, y: &Y| [y[2], y[3], lambda * y[2], lambda * y[3]];
+            let y = [0.0, 0.0, 1.0, -2.0];
+            let (y1, e) = rosw_step(
+                Method::Ros34pw2,
+                (&Matrix2::zeros(), &d, m),
+                &f,
+                &[0.0; 4],
+                0.0,
+                &y,
+                h,
+            );
+            assert!(
+                (y1[2] - r_expect).abs() < 1e-12,
+                "{z}: {} vs {r_expect}",
+                y1[2]
+            );
+            assert!((y1[3] + 2.0 * r_expect).abs() < 2e-12, "{z}: {}", y1[3]);
+            let embedded = y1[2] - e[2];
+            assert!(
+                (embedded - r_embedded).abs() < 1e-12,
+                "{z}: {embedded} vs {r_embedded}"
+            );
+        }
+    }
+
+    #[test]
+    fn ros34pw2_follows_a_stiff_ramp() {
+        // The stiff ramp of `ros2_uses_the_time_derivative`: the velocity follows the ramp,
+        // with f_t and, unlike ROS2, also without it (a W-method's order conditions hold for
+        // any f_t, and on this linear problem its stiffly accurate last stage at t + h then
+        // lands on the ramp exactly: measured 1.7e-16 both ways, as a separate evaluation of
+        // the tableau gives).
+        let (m, c, a) = (1.0, 1e6, 1e6);
+        let (km, dm) = (Matrix2::zeros(), Matrix2::new(-c, 0.0, 0.0, -c));
+        let h = 1e-3;
+        let run = |with_ft: bool| {
+            let f = |t: f64, y: &Y| [y[2], y[3], (a * t - c * y[2]) / m, 0.0];
+            let ft = if with_ft {
+                [0.0, 0.0, a / m, 0.0]
+            } else {
+                [0.0; 4]
+            };
+            let mut y = [0.0; 4];
+            for i in 0..10 {
+                let t = i as f64 * h;
+                y = rosw_step(Method::Ros34pw2, (&km, &dm, m), &f, &ft, t, &y, h).0;
+            }
+            let t = 10.0 * h;
+            let tau = m / c;
+            let exact = a / c * (t - tau * (1.0 - (-t / tau).exp()));
+            (y[2] - exact).abs() / exact
+        };
+        assert!(run(true) < 1e-6, "{}", run(true));
+        assert!(run(false) < 1e-6, "{}", run(false));
+    }
+
+    /// Both methods through [`Rosenbrock`]: the last stage is at t + h (the step end's solve
+    /// starts from it: `src/model/stepping.rs`), the stages' times are the tableau's, and ROS2
+    /// through the interface is ROS2 bit for bit.
+    #[test]
+    fn the_rosenbrock_interface_steps_either_method() {
+        let (km, dm) = (
+            Matrix2::new(-50.0, 1.0, 0.0, -50.0),
+            Matrix2::new(-0.6, 0.0, 0.2, -0.6),
+        );
+        for method in [Method::Ros2, Method::Ros34pw2] {
+            let r = Rosenbrock::new(method, &km, &dm, 2.0, 1e-3).unwrap();
+            assert_eq!(r.c(0), 0.0);
+            assert_eq!(r.c(r.stages() - 1), 1.0);
+        }
+        let r = Rosenbrock::new(Method::Ros34pw2, &km, &dm, 2.0, 1e-3).unwrap();
+        let c: Vec<f64> = (0..4).map(|i| r.c(i)).collect();
+        assert!(
+            (c[1] - 0.871_733_043).abs() < 1e-9 && (c[2] - 0.731_579_957).abs() < 1e-9,
+            "{c:?}"
+        );
+        assert_eq!(
+            (
+                Rosenbrock::estimate_order(Method::Ros2),
+                Rosenbrock::estimate_order(Method::Ros34pw2)
+            ),
+            (1, 2)
+        );
+        let f = |t: f64, y: &Y| [y[2], y[3], -25.0 * y[0] - 0.3 * y[2] + t, -25.0 * y[1]];
+        let y = [1.0, -0.5, 0.1, 0.2];
+        let ft = [0.0, 0.0, 1.0, 0.0];
+        let h = 1e-2;
+        let (a, ea) = rosw_step(Method::Ros2, (&km, &dm, 2.0), &f, &ft, 0.3, &y, h);
+        let r = Ros2::new(&km, &dm, 2.0, h).unwrap();
+        let k1 = r.stage1(&f(0.3, &y), &ft).unwrap();
+        let k2 = r
+            .stage2(&f(0.3 + h, &r.stage2_point(&y, &k1)), &k1, &ft)
+            .unwrap();
+        assert_eq!((a, ea), r.solution(&y, &k1, &k2));
     }
 
     /// A force ramp F(t) = α t on a stiff damper (c/m = 1e7 /s, no spring): after the initial
