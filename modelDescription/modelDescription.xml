@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="JournalBearing" guid="{b8456f30-daf8-3696-4cc1-985dadbab8f1}" description="Plain journal bearing during start-up: transient tribo-dynamic mixed-TEHD model (Xiang et al., Tribology International 2020, doi 10.1016/j.triboint.2019.106123)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="journal-bearing 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="JournalBearing" guid="{2309d236-0668-7c5b-ed5f-da5823998ed6}" description="Plain journal bearing during start-up: transient tribo-dynamic mixed-TEHD model (Xiang et al., Tribology International 2020, doi 10.1016/j.triboint.2019.106123)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="journal-bearing 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="JournalBearing" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -287,8 +287,8 @@
     <ScalarVariable name="solver.max_coupling_iterations" valueReference="71" description="Cap on coupling iterations per internal step" causality="parameter" variability="fixed" initial="exact">
       <Integer min="2" max="100000" start="200"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.integrator" valueReference="72" description="Journal integrator: 0 = classical RK4 (fixed step), 1 = linearly implicit Euler (fixed step, stiff squeeze film), 2 = error-controlled ROS2 Rosenbrock W-method" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="2" start="2"/>
+    <ScalarVariable name="solver.integrator" valueReference="72" description="Journal integrator: 0 = classical RK4 (fixed step), 1 = linearly implicit Euler (fixed step, stiff squeeze film), 2 = error-controlled ROS2 Rosenbrock W-method (2nd order), 3 = error-controlled ROS34PW2 Rosenbrock W-method (3rd order)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="3" start="3"/>
     </ScalarVariable>
     <ScalarVariable name="model.roughness" valueReference="73" description="Rough surfaces (flow factors, asperity contact); false: smooth surfaces" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>

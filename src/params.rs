@@ -38,6 +38,21 @@ pub enum Integrator {
     /// Error-controlled ROS2 (two-stage, second-order, L-stable Rosenbrock W-method with an
     /// embedded first-order solution): the internal step follows `solver.rtol`/`solver.atol`.
     Ros2 = 2,
+    /// Error-controlled ROS34PW2 (four-stage, third-order, L-stable Rosenbrock W-method with
+    /// an embedded second-order solution), the default: as ROS2, with two more film solves a
+    /// step and far fewer steps for a given accuracy (docs/model.md §10).
+    Ros34pw2 = 3,
+}
+
+impl Integrator {
+    /// The error-controlled W-method, None for the fixed-step integrators.
+    pub fn adaptive(self) -> Option<crate::dynamics::Method> {
+        match self {
+            Integrator::Ros2 => Some(crate::dynamics::Method::Ros2),
+            Integrator::Ros34pw2 => Some(crate::dynamics::Method::Ros34pw2),
+            Integrator::Rk4 | Integrator::LinearlyImplicit => None,
+        }
+    }
 }
 
 /// All parameters of the bearing model, SI units.
@@ -214,7 +229,7 @@ impl Default for Params {
             elastic_tolerance: 1e-6,
             thermal_tolerance: 1e-6,
             max_coupling_iterations: 200,
-            integrator: Integrator::Ros2,
+            integrator: Integrator::Ros34pw2,
             roughness_on: true,
             elastic_on: true,
             thermal_on: true,
@@ -354,18 +369,19 @@ pub static PARAMS: &[ParamDef] = &[
     int!("solver.max_coupling_iterations", max_coupling_iterations, 2, 100000, "Cap on coupling iterations per internal step"),
     ParamDef {
         name: "solver.integrator",
-        description: "Journal integrator: 0 = classical RK4 (fixed step), 1 = linearly implicit Euler (fixed step, stiff squeeze film), 2 = error-controlled ROS2 Rosenbrock W-method",
+        description: "Journal integrator: 0 = classical RK4 (fixed step), 1 = linearly implicit Euler (fixed step, stiff squeeze film), 2 = error-controlled ROS2 Rosenbrock W-method (2nd order), 3 = error-controlled ROS34PW2 Rosenbrock W-method (3rd order)",
         unit: "",
         display_unit: None,
         kind: Kind::Integer,
         min: 0.0,
-        max: 2.0,
+        max: 3.0,
         get: |p| p.integrator as i32 as f64,
         set: |p, v| {
             p.integrator = match v as i32 {
                 0 => Integrator::Rk4,
                 1 => Integrator::LinearlyImplicit,
-                _ => Integrator::Ros2,
+                2 => Integrator::Ros2,
+                _ => Integrator::Ros34pw2,
             }
         },
     },
@@ -793,12 +809,21 @@ mod tests {
             (210e9, 0.3, 73e9, 0.37)
         );
         assert!((p.e_prime() / e - 1.0).abs() < 1e-15);
-        // The integrator setter maps 0 and 1.
+        // The integrator setter maps 0 to 3, and only 2 and 3 (the default) are adaptive.
         let mut q = p.clone();
-        q.set("solver.integrator", 0.0).unwrap();
-        assert_eq!(q.integrator, Integrator::Rk4);
-        q.set("solver.integrator", 1.0).unwrap();
-        assert_eq!(q.integrator, Integrator::LinearlyImplicit);
+        assert_eq!(q.integrator, Integrator::Ros34pw2);
+        for (v, i) in [
+            (0.0, Integrator::Rk4),
+            (1.0, Integrator::LinearlyImplicit),
+            (2.0, Integrator::Ros2),
+            (3.0, Integrator::Ros34pw2),
+        ] {
+            q.set("solver.integrator", v).unwrap();
+            assert_eq!(q.integrator, i);
+            assert_eq!(q.get("solver.integrator"), Some(v));
+            assert_eq!(i.adaptive().is_some(), v >= 2.0);
+        }
+        assert!(q.set("solver.integrator", 4.0).is_err());
     }
 
     #[test]

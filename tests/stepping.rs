@@ -81,12 +81,39 @@ fn default_tolerances_reproduce_the_fine_fixed_step_reference() {
 }
 
 /// Exact solver statistics of a fixed short run (36 x 8 full model, the first 5 ms of the
-/// start-up in 1 ms communication steps): any change of the step-size control, the heat
-/// model's steps, the eq. 27/28 iterations or the stiffness refresh shows here. Update the
-/// numbers only with a change that is meant to alter the work (and say so in the commit).
+/// start-up in 1 ms communication steps), under the default integrator (ROS34PW2) and under
+/// ROS2: any change of the step-size control, the heat model's steps, the eq. 27/28
+/// iterations or the stiffness refresh shows here. Update the numbers only with a change that
+/// is meant to alter the work (and say so in the commit). This early contact phase is where
+/// ROS34PW2 costs more than ROS2 (three stage solves a step, its steps no longer than ROS2's
+/// while the contact sets change); over the whole start-up it costs less (README, Time
+/// stepping).
 #[test]
 fn solver_statistics_of_a_short_run_are_pinned() {
     let (_, stats) = startup(grid(36, 8), 5e-3);
+    assert_eq!(
+        stats,
+        StepStats {
+            steps_accepted: 41,
+            steps_rejected: 12,
+            steps_failed: 0,
+            steps_forced: 0,
+            kink_retries: 1,
+            reynolds_solves: 561,
+            coupling_passes: 548,
+            back_substitutions: 4734,
+            stiffness_updates: 15,
+            thermal_steps: 14,
+            thermal_rejected: 0,
+            thermal_solves: 29,
+            thermal_film_solves: 15,
+        }
+    );
+    let ros2 = Params {
+        integrator: Integrator::Ros2,
+        ..grid(36, 8)
+    };
+    let (_, stats) = startup(ros2, 5e-3);
     assert_eq!(
         stats,
         StepStats {
@@ -110,18 +137,21 @@ fn solver_statistics_of_a_short_run_are_pinned() {
 /// The squeeze film's kink: on the 8 x 2 grid (rigid, isothermal) the journal at rest in
 /// contact presses, in the first milliseconds of the start-up, into a film cell that is
 /// cavitated at the step start, where the damping is about six orders of magnitude above the
-/// start's (measured: 2e3 against 9e9 N s/m). Without the retry of a rejected step with its
-/// second stage's damping the controller held the steps near 0.1 µs: 46 177 accepted and
-/// 22 513 rejected steps for these 4 ms (measured with the retry switched off); with it 2899
-/// accepted. The bound of 10 000 steps sits between the two. Accuracy: the journal centre at
-/// every output point within 4 solver.atol (4e-9 m, 1e-4 of the clearance) of a run at
-/// tolerances x 0.01. The error control holds each step's local position error to about atol;
-/// over these 4 ms the global error measured 1.56 atol with the retry and 0.3 atol without it
-/// (its 46 177 micro-steps are each far more accurate than asked), so a retry that bought its
-/// speed with a few times more error fails here.
+/// start's (measured: 2e3 against 9e9 N s/m). Under ROS2, without the retry of a rejected step
+/// with its last stage's damping, the controller held the steps near 0.1 µs: 46 177 accepted
+/// and 22 513 rejected steps for these 4 ms (measured with the retry switched off); with it
+/// 2901 accepted (31 retries). ROS34PW2, the default, takes 3040 here without a retry (its
+/// rejected steps' last stages stay below the retry's ratio; its retries happen elsewhere, e.g.
+/// one in the 72 x 12 start-up). The bound of 10 000 steps sits between. Accuracy: the journal
+/// centre at every output point within 4 solver.atol (4e-9 m, 1e-4 of the clearance) of a run
+/// at tolerances x 0.01 of the same integrator. The error control holds each step's local
+/// position error to about atol; over these 4 ms the global error measured 1.56 atol (ROS2)
+/// with the retry and 0.3 atol without it (its 46 177 micro-steps are each far more accurate
+/// than asked), 0.26 atol under ROS34PW2, so a retry that bought its speed with a few times
+/// more error fails here.
 #[test]
 fn the_squeeze_film_kink_costs_no_micro_steps() {
-    let tiny = |scale: f64| {
+    let tiny = |scale: f64, integrator: Integrator| {
         let d = Params::default();
         Params {
             n_theta: 8,
@@ -131,29 +161,34 @@ fn the_squeeze_film_kink_costs_no_micro_steps() {
             n_r_journal: 1,
             elastic_on: false,
             thermal_on: false,
+            integrator,
             rtol: d.rtol * scale,
             atol: d.atol * scale,
             atol_velocity: d.atol_velocity * scale,
             ..d
         }
     };
-    let (rows, stats) = startup(tiny(1.0), 4e-3);
-    let (fine, fine_stats) = startup(tiny(0.01), 4e-3);
-    assert!(stats.kink_retries >= 1, "{stats:?}");
-    assert!(stats.steps_accepted < 10_000, "{stats:?}");
-    let atol = Params::default().atol;
-    for (r, f) in rows.iter().zip(&fine) {
-        let dx = r.outputs.journal_x - f.outputs.journal_x;
-        let dy = r.outputs.journal_y - f.outputs.journal_y;
-        let d = dx.hypot(dy);
-        assert!(
-            d <= 4.0 * atol,
-            "t = {} s: {:.2} atol from the fine run",
-            r.time,
-            d / atol
-        );
+    for integrator in [Integrator::Ros2, Integrator::Ros34pw2] {
+        let (rows, stats) = startup(tiny(1.0, integrator), 4e-3);
+        let (fine, fine_stats) = startup(tiny(0.01, integrator), 4e-3);
+        if integrator == Integrator::Ros2 {
+            assert!(stats.kink_retries >= 1, "{stats:?}");
+        }
+        assert!(stats.steps_accepted < 10_000, "{integrator:?}: {stats:?}");
+        let atol = Params::default().atol;
+        for (r, f) in rows.iter().zip(&fine) {
+            let dx = r.outputs.journal_x - f.outputs.journal_x;
+            let dy = r.outputs.journal_y - f.outputs.journal_y;
+            let d = dx.hypot(dy);
+            assert!(
+                d <= 4.0 * atol,
+                "{integrator:?}, t = {} s: {:.2} atol from the fine run",
+                r.time,
+                d / atol
+            );
+        }
+        println!("{integrator:?}: {stats:?}\nfine: {fine_stats:?}");
     }
-    println!("{stats:?}\nfine: {fine_stats:?}");
 }
 
 /// The heat model's own step: with the error-controlled thermal step the 5 ms run takes fewer
@@ -336,7 +371,9 @@ fn heat_up(duration: f64, step: f64) -> (Vec<Row>, StepStats) {
 /// stiff film holds it) and the error estimate is about half the step's displacement, so the
 /// journal's steps were held to ~0.1 s whatever the tolerance allowed; with it they end on the
 /// heat steps.
-/// Measured on this run (10 s of heat-up, 2.85 K, at 1000 rpm in 1 s communication steps):
+/// Measured on this run (10 s of heat-up, 2.85 K, at 1000 rpm in 1 s communication steps)
+/// under ROS2, the default integrator then (the default now, ROS34PW2 up to 10 ms steps and
+/// ROS2 above, takes 84 / 0 steps and 571 Reynolds solves):
 /// 708 / 522 journal steps accepted / rejected without the extrapolation (switched off by
 /// hand), 186 / 8 with it, 92 / 3 with it and the fields' force rate (526 Reynolds solves;
 /// with the rate switched off by hand, `FIELD_RATE_MAX_STEP` = 0: 187 / 9 and 773). The bound
@@ -348,13 +385,18 @@ fn heat_up(duration: f64, step: f64) -> (Vec<Row>, StepStats) {
 /// Accuracy: the same run in 0.1 s communication steps (every heat step ends on one, so ten
 /// times more ends) agrees at every whole second to within 8 solver.atol (8e-9 m, 2e-4 of the
 /// clearance; measured 4.4e-10 m with the fields' force rate, 1.7e-9 m before it, and 1.8e-8 m
-/// without the extrapolation) and 0.01 K, 5 solver.thermal_atol, 0.35 % of the rise (measured
-/// 3.9e-3 K, 5.1e-3 K before the force rate, 2.0e-3 K without the extrapolation).
+/// without the extrapolation; 6.3e-10 m under the default integrator) and 0.01 K, 5
+/// solver.thermal_atol, 0.35 % of the rise (measured 3.9e-3 K, 5.1e-3 K before the force rate,
+/// 2.0e-3 K without the extrapolation; 3.7e-3 K under the default integrator).
 #[test]
 fn heat_model_fields_are_extrapolated_between_heat_steps() {
     let (rows, stats) = heat_up(10.0, 1.0);
     let steps = stats.steps_accepted + stats.steps_rejected;
     assert!(steps <= 130, "{stats:?}");
+    // The default integrator's steps above 10 ms are ROS2 steps (`ROS34PW2_MAX_STEP`): 571
+    // Reynolds solves here (84 / 0 steps), 765 with ROS34PW2 for every step (78 / 0); ROS2
+    // alone 526. The bound sits between the first two.
+    assert!(stats.reynolds_solves <= 650, "{stats:?}");
     assert!(stats.thermal_rejected <= 2, "{stats:?}");
     let (fine, _) = heat_up(10.0, 0.1);
     let p = grid(36, 8);

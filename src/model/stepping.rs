@@ -35,10 +35,11 @@
 //! up to `solver.max_internal_step`, so a long communication step costs what the physics needs.
 //!
 //! Work saved per step (docs/model.md §10): the lagged stiffness is refreshed from the
-//! accepted step end's own solve (no extra coupled solve), the second stage's load–
+//! accepted step end's own solve (no extra coupled solve), the first evaluated stage's load–
 //! deformation iteration starts from a deflection extrapolated in time from the last two step
-//! starts, and the step end's from the second stage's deflection moved to first order by the
-//! step's correction ([`predict_move`]).
+//! starts (ROS34PW2's later stages from the stage before), and the step end's from the last
+//! stage's deflection (at t + h) moved to first order by the step's correction
+//! ([`predict_move`]).
 //!
 //! Between heat steps each journal stage sees the heat model's fields (viscosity, thermal
 //! growth) extrapolated to its time along the last heat step's rates ([`State::advance_fields`],
@@ -62,7 +63,7 @@ use super::state::{FilmForces, State, StepInputs, JACOBIAN_REFRESH};
 use super::stats::StepStats;
 use super::thermal_link::{commit_heat, heat_update, thermal_update};
 use super::{Core, Model, Workspace};
-use crate::dynamics::{error_norm, linearly_implicit_step, rk4_step, Ros2, Y};
+use crate::dynamics::{error_norm, linearly_implicit_step, rk4_step, Method, Rosenbrock, Y};
 use crate::params::Integrator;
 use nalgebra::Matrix2;
 
@@ -80,7 +81,7 @@ const GROW_MAX: f64 = 4.0;
 const SHRINK_MIN: f64 = 0.2;
 const SAFETY: f64 = 0.9;
 
-/// A rejected step whose second stage's damping exceeds its start's by more than this factor
+/// A rejected step whose last stage's damping exceeds its start's by more than this factor
 /// crossed the squeeze film's kink (a smooth change over one step moves the damping by
 /// percents, a cell turning from cavitated to pressurised by orders of magnitude).
 const KINK_RATIO: f64 = 10.0;
@@ -131,10 +132,12 @@ fn heat_step_taken(t0: f64, t: f64, t_target: f64, h: f64) -> f64 {
     }
 }
 
-/// The step-size factor for a scaled error estimate (order of the estimate: 1, so local
-/// error ∝ h²).
-fn step_factor(err: f64) -> f64 {
-    (SAFETY * err.max(1e-12).powf(-0.5)).clamp(SHRINK_MIN, GROW_MAX)
+/// The step-size factor for a scaled error estimate of `order` (local error ∝ h^(order + 1)):
+/// 0.9·err^(−1/(order + 1)) within [0.2, 4]. Order 1: ROS2's estimate and the heat step's;
+/// order 2: ROS34PW2's.
+fn step_factor(err: f64, order: u32) -> f64 {
+    let exponent = -1.0 / f64::from(order + 1);
+    (SAFETY * err.max(1e-12).powf(exponent)).clamp(SHRINK_MIN, GROW_MAX)
 }
 
 /// Shaft speed at time t of the communication step that started at t_comm.
@@ -302,17 +305,18 @@ fn advance_fixed(
     Ok(())
 }
 
-/// One ROS2 step of length h from st: on success the journal position and velocity of st are
-/// the step's result (time, forces and outputs not yet updated) and the scaled error estimate
-/// is returned with the damping of the iteration matrix (that of the start's film, or
-/// `w_damping` where given: see [`journal_until`]) and the step's correction, its solution
-/// minus its second stage's point; the film of the workspace is that of the second stage
-/// (time t + h).
+/// One step of the journal's W-method ([`crate::dynamics::Rosenbrock`], `method`) of length h
+/// from st: on success the journal position and velocity of st are the step's result (time,
+/// forces and outputs not yet updated) and the scaled error estimate is returned with the
+/// damping of the iteration matrix (that of the start's film, or `w_damping` where given: see
+/// [`journal_until`]) and the step's correction, its solution minus its last stage's point;
+/// the film of the workspace is that of the last stage (time t + h, both methods).
 #[allow(clippy::too_many_arguments)]
-fn ros2_attempt(
+fn rosenbrock_attempt(
     core: &Core,
     ws: &mut Workspace,
     st: &mut State,
+    method: Method,
     h: f64,
     inputs: &StepInputs,
     t_comm: f64,
@@ -338,37 +342,48 @@ fn ros2_attempt(
         (f_omega[1] * rate + st.f_fields[1]) / m,
     ];
     let singular = || failed(t0, Failure::SingularIterationMatrix);
-    let ros = Ros2::new(&k, &d, m, h).ok_or_else(singular)?;
-    let k1 = ros
-        .stage1(&rhs(core, &y0, &f0, inputs.load), &ft)
+    let ros = Rosenbrock::new(method, &k, &d, m, h).ok_or_else(singular)?;
+    let mut ks = [[0.0; 4]; 4];
+    ks[0] = ros
+        .stage(0, &rhs(core, &y0, &f0, inputs.load), &ks, &ft)
         .ok_or_else(singular)?;
-    let y2 = ros.stage2_point(&y0, &k1);
-    check_journal(core, &y2, t0)?;
-    let predicted = predict_deflection(core, st, h);
-    // The second stage at t + h sees the heat model's fields there (extrapolated).
-    st.advance_fields(t0 + h);
-    let mut f2 = ws
-        .solver
-        .evaluate(core, st, [y2[0], y2[1]], [y2[2], y2[3]], omega1);
-    if let (Err(_), Some(r)) = (&f2, predicted) {
-        // The extrapolated start did not converge (the coupling is only piecewise smooth where
-        // the contact or cavitation set changes): once more from the step start's deflection,
-        // as without the predictor.
-        unpredict_deflection(st, r);
-        f2 = ws
-            .solver
-            .evaluate(core, st, [y2[0], y2[1]], [y2[2], y2[3]], omega1);
+    let mut y_last = y0;
+    for i in 1..ros.stages() {
+        let yi = ros.point(i, &y0, &ks);
+        check_journal(core, &yi, t0)?;
+        let ti = t0 + ros.c(i) * h;
+        // The first stage solved starts its load–deformation iteration from the deflection
+        // extrapolated to its time; each later one from the stage before it (ROS34PW2's
+        // stages lie within 0.27 h of each other).
+        let predicted = if i == 1 {
+            predict_deflection(core, st, ros.c(i) * h)
+        } else {
+            None
+        };
+        // Each stage sees the heat model's fields at its time (extrapolated).
+        st.advance_fields(ti);
+        let omega = speed_at(inputs, t_comm, ti);
+        let (pos, vel) = ([yi[0], yi[1]], [yi[2], yi[3]]);
+        let mut fi = ws.solver.evaluate(core, st, pos, vel, omega);
+        if let (Err(_), Some(r)) = (&fi, predicted) {
+            // The extrapolated start did not converge (the coupling is only piecewise smooth
+            // where the contact or cavitation set changes): once more from the step start's
+            // deflection, as without the predictor.
+            unpredict_deflection(st, r);
+            fi = ws.solver.evaluate(core, st, pos, vel, omega);
+        }
+        let fi = fi?;
+        stats.coupling_passes += u64::from(fi.coupling_iterations);
+        ks[i] = ros
+            .stage(i, &rhs(core, &yi, &fi, inputs.load), &ks, &ft)
+            .ok_or_else(singular)?;
+        y_last = yi;
     }
-    let f2 = f2?;
-    stats.coupling_passes += u64::from(f2.coupling_iterations);
-    let k2 = ros
-        .stage2(&rhs(core, &y2, &f2, inputs.load), &k1, &ft)
-        .ok_or_else(singular)?;
-    let (y1, e) = ros.solution(&y0, &k1, &k2);
+    let (y1, e) = ros.solution(&y0, &ks);
     check_journal(core, &y1, t0)?;
     st.pos = [y1[0], y1[1]];
     st.vel = [y1[2], y1[3]];
-    let correction = [y1[0] - y2[0], y1[1] - y2[1], y1[2] - y2[2], y1[3] - y2[3]];
+    let correction: Y = std::array::from_fn(|i| y1[i] - y_last[i]);
     Ok((
         error_norm(&y0, &y1, &e, p.rtol, p.atol, p.atol_velocity),
         d,
@@ -376,10 +391,42 @@ fn ros2_attempt(
     ))
 }
 
-/// The warm start of the second stage's load–deformation iteration (at t + h): the
-/// deflection extrapolated linearly in time from that at the start of the last accepted step
-/// (`st.delta_prev`, `st.h_prev` before) and the present one, δ + (h/h_prev)(δ − δ_prev), the
-/// ratio capped at the controller's largest growth. Only the starting point of the iteration
+/// Longest journal step that ROS34PW2 takes [s]; longer steps of the default integrator are
+/// ROS2 steps. Two reasons, both measured:
+/// - Cost: ROS34PW2 pays where the journal's own accuracy holds its steps (the start-up's
+///   contact, lift-off and run-up: steps of µs to about a millisecond), since it takes far
+///   fewer of them. Longer steps end on heat steps or communication points rather than on
+///   the journal's accuracy, and there its three stage solves a step cost more than ROS2's
+///   one: the start-up then 60 s at 1000 rpm (Table 5, 1 s communication steps) took 5058
+///   Reynolds solves on 144 × 24 with ROS34PW2 for every step, 4439 with this bound (3 ms:
+///   4482), 5421 with ROS2 alone; on 72 × 12 5148, 4578 (1 ms: 5000, the start-up's own steps
+///   then ROS2 steps too), 5900.
+/// - Stability: a W-method's stability in the very stiff limit depends on how far its
+///   iteration matrix is from the true Jacobian, and ROS34PW2 (γ = 0.436) tolerates far less
+///   than ROS2 (γ = 1.707): for y' = λy with the iteration matrix's λ̃ = λ/2, hλ → −∞, the
+///   stability function is −6.5 for ROS34PW2 and −0.66 for ROS2 (λ̃ = 2λ: −0.71 and 0.46).
+///   A settled 36 × 8 Table 5 bearing at 1000 rpm, where one journal step spans a whole heat
+///   step and the film's response to the temperatures is not in the iteration matrix, had
+///   its journal alternate from heat step to heat step once the steps passed ~300 s under
+///   ROS34PW2 alone, which held the heat steps there (406 of them for 10⁵ s, 3700 for 10⁶ s,
+///   against 3 each for ROS2).
+pub const ROS34PW2_MAX_STEP: f64 = 0.01;
+
+/// The W-method of a journal step of length h under the integrator's `method`: ROS34PW2 up to
+/// [`ROS34PW2_MAX_STEP`], ROS2 beyond it; ROS2 always under ROS2.
+fn method_for_step(method: Method, h: f64) -> Method {
+    if method == Method::Ros34pw2 && h > ROS34PW2_MAX_STEP {
+        Method::Ros2
+    } else {
+        method
+    }
+}
+
+/// The warm start of the first evaluated stage's load–deformation iteration, `h` after the
+/// step's start (ROS2: the step, ROS34PW2: 0.872 of it): the deflection extrapolated linearly
+/// in time from that at the start of the last accepted step (`st.delta_prev`, `st.h_prev`
+/// before) and the present one, δ + (h/h_prev)(δ − δ_prev), the ratio capped at the
+/// controller's largest growth. Only the starting point of the iteration
 /// changes, not its convergence test (paper eq. 27). Nothing to do without the elastic model
 /// or a previous step. Returns the extrapolation ratio h/h_prev when it extrapolated.
 fn predict_deflection(core: &Core, st: &mut State, h: f64) -> Option<f64> {
@@ -468,7 +515,7 @@ fn field_force_rate(
 
 /// Film forces, damping and outputs at the end of an accepted step (st at its end time).
 /// With `correction` (the step's solution minus the point of the workspace's last solve, at
-/// the same time and speed: [`ros2_attempt`]'s) the solve starts from the deflection
+/// the same time and speed: [`rosenbrock_attempt`]'s) the solve starts from the deflection
 /// predicted for that move ([`predict_move`]), and once more from the last solve's own if
 /// that start does not converge.
 fn finish(
@@ -535,6 +582,7 @@ fn refresh_stiffness_at_end(
 #[allow(clippy::too_many_arguments)]
 fn journal_until(
     core: &Core,
+    method: Method,
     ws: &mut Workspace,
     st: &mut State,
     backup: &mut State,
@@ -563,17 +611,29 @@ fn journal_until(
         // cannot be met at that resolution; typically the squeeze-film layer right after an
         // input jump): counted as forced. Only a failing solve at the minimum step fails.
         let forced = h <= p.min_internal_step * (1.0 + 1e-9);
-        let attempt = ros2_attempt(core, ws, st, h, inputs, t_comm, w_damping.as_ref(), stats)
-            .and_then(|(err, d_used, correction)| {
-                if err <= 1.0 || forced {
-                    st.time = if exact { t_target } else { t0 + h };
-                    if !(last && heat) {
-                        let omega = speed_at(inputs, t_comm, st.time);
-                        finish(core, ws, st, omega, Some(&correction), stats)?;
-                    }
+        let step_method = method_for_step(method, h);
+        let order = Rosenbrock::estimate_order(step_method);
+        let attempt = rosenbrock_attempt(
+            core,
+            ws,
+            st,
+            step_method,
+            h,
+            inputs,
+            t_comm,
+            w_damping.as_ref(),
+            stats,
+        )
+        .and_then(|(err, d_used, correction)| {
+            if err <= 1.0 || forced {
+                st.time = if exact { t_target } else { t0 + h };
+                if !(last && heat) {
+                    let omega = speed_at(inputs, t_comm, st.time);
+                    finish(core, ws, st, omega, Some(&correction), stats)?;
                 }
-                Ok((err, d_used))
-            });
+            }
+            Ok((err, d_used))
+        });
         match attempt {
             Ok((err, _)) if err <= 1.0 || forced => {
                 w_damping = None;
@@ -583,17 +643,18 @@ fn journal_until(
                 if err > 1.0 {
                     stats.steps_forced += 1;
                 }
-                st.h_next = next_journal_step(p, h, err, rejected, last, proposed);
+                st.h_next = next_journal_step(p, h, err, order, rejected, last, proposed);
                 rejected = false;
                 if landing == Landing::Early {
                     return Ok(());
                 }
             }
             Ok((err, d_used)) => {
-                // The squeeze film's kink: a step whose second stage pressed the journal into
+                // The squeeze film's kink: a step whose last stage pressed the journal into
                 // film that was cavitated at its start meets a damping orders of magnitude
                 // above the start's, which the iteration matrix did not see; the retry takes
-                // the second stage's damping (the film of the workspace is that stage's).
+                // the last stage's damping (the film of the workspace is that stage's, at
+                // t + h in both methods).
                 let (d2, _) = damping(core, &mut ws.solver.film, &mut ws.jac);
                 if d2.norm() > KINK_RATIO * d_used.norm() {
                     w_damping = Some(d2);
@@ -603,7 +664,7 @@ fn journal_until(
                 stats.steps_rejected += 1;
                 rejected = true;
                 st.jac_age = u32::MAX;
-                st.h_next = (h * step_factor(err).min(1.0)).max(p.min_internal_step);
+                st.h_next = (h * step_factor(err, order).min(1.0)).max(p.min_internal_step);
             }
             Err(e) => {
                 st.copy_from(backup);
@@ -631,11 +692,12 @@ fn next_journal_step(
     p: &crate::params::Params,
     h: f64,
     err: f64,
+    order: u32,
     after_rejection: bool,
     last: bool,
     proposed: f64,
 ) -> f64 {
-    let mut fac = step_factor(err);
+    let mut fac = step_factor(err, order);
     if after_rejection {
         fac = fac.min(1.0);
     }
@@ -656,7 +718,7 @@ fn next_journal_step(
 /// communication steps. One stretched onto the communication point (at most 1 % longer)
 /// takes its own estimate.
 fn next_heat_step(p: &crate::params::Params, h: f64, err: f64, last: bool, proposed: f64) -> f64 {
-    let h_new = (h * step_factor(err)).min(p.max_internal_step);
+    let h_new = (h * step_factor(err, 1)).min(p.max_internal_step);
     if last && h < proposed {
         h_new.min(proposed)
     } else {
@@ -675,6 +737,7 @@ fn resolution(t: f64, h: f64) -> ModelError {
 #[allow(clippy::too_many_arguments)]
 fn step_adaptive(
     core: &Core,
+    method: Method,
     ws: &mut Workspace,
     trial: &mut State,
     backup: &mut State,
@@ -693,7 +756,7 @@ fn step_adaptive(
     }
     if ws.thermal.is_none() {
         journal_until(
-            core, ws, trial, backup, t_end, false, inputs, t_comm, stats, None,
+            core, method, ws, trial, backup, t_end, false, inputs, t_comm, stats, None,
         )?;
         trial.time = t_end;
         return Ok(());
@@ -719,7 +782,7 @@ fn step_adaptive(
         // end, rather than cut that step (the adaptive heat step only: the fixed one is fixed).
         let early_from = (p.thermal_adaptive && !last).then_some(t0 + EARLY_SYNC_KEEP * h);
         let result = journal_until(
-            core, ws, trial, backup, t_target, true, inputs, t_comm, stats, early_from,
+            core, method, ws, trial, backup, t_target, true, inputs, t_comm, stats, early_from,
         )
         .and_then(|()| {
             trial.thermal_pending = trial.time - t0;
@@ -750,7 +813,7 @@ fn step_adaptive(
                 trial.copy_from(sync);
                 trial.h_next = h_journal.min(h);
                 stats.thermal_rejected += 1;
-                trial.h_heat_next = h_taken * step_factor(err).min(1.0);
+                trial.h_heat_next = h_taken * step_factor(err, 1).min(1.0);
                 if trial.h_heat_next < p.min_internal_step {
                     return Err(failed(
                         t0,
@@ -813,9 +876,10 @@ impl Model {
         let mut backup = std::mem::replace(&mut self.ws.step.backup, State::empty());
         let mut sync = std::mem::replace(&mut self.ws.step.sync, State::empty());
         trial.copy_from(&self.state);
-        let result = if self.core.params.integrator == Integrator::Ros2 {
+        let result = if let Some(method) = self.core.params.integrator.adaptive() {
             step_adaptive(
                 &self.core,
+                method,
                 &mut self.ws,
                 &mut trial,
                 &mut backup,
@@ -1089,6 +1153,35 @@ mod tests {
         }
     }
 
+    /// The default integrator's long steps are ROS2 steps (`ROS34PW2_MAX_STEP`): a settled
+    /// 36 × 8 bearing at 1000 rpm then covers 10⁵ s in a few heat steps (measured: 3), where
+    /// ROS34PW2 alone alternated its journal from heat step to heat step and took 406. The
+    /// bound 30 lies between. (The bound's cost side: `tests/stepping.rs`, the heat-up.)
+    #[test]
+    fn a_settled_bearings_long_steps_are_ros2_steps() {
+        assert_eq!(method_for_step(Method::Ros34pw2, 0.01), Method::Ros34pw2);
+        assert_eq!(method_for_step(Method::Ros34pw2, 0.0101), Method::Ros2);
+        assert_eq!(method_for_step(Method::Ros2, 1e-6), Method::Ros2);
+        let p = Params {
+            n_theta: 36,
+            n_z: 8,
+            ..Params::default()
+        };
+        assert_eq!(p.integrator, Integrator::Ros34pw2);
+        let mut m = Model::new(p).unwrap();
+        let w = 1000.0 * std::f64::consts::PI / 30.0;
+        m.initialize_at_speed(0.0, 1000.0, w).unwrap();
+        let inputs = StepInputs {
+            speed: w,
+            speed_rate: 0.0,
+            load: 1000.0,
+        };
+        m.step(1e4, &inputs).unwrap();
+        m.step(1e5, &inputs).unwrap();
+        let s = *m.step_stats();
+        assert!(s.thermal_steps < 30, "{s:?}");
+    }
+
     /// An internal step starts from the film forces of the last step's end when they are of
     /// the same speed (no coupled solve), and solves afresh when the speed differs or when the
     /// forces were never solved (no coupling pass: `State::empty`'s, at rest like a shaft
@@ -1173,11 +1266,16 @@ mod tests {
     fn the_next_journal_step_follows_the_rule() {
         let p = Params::default();
         let next = |h, err, after_rejection, last, proposed| {
-            next_journal_step(&p, h, err, after_rejection, last, proposed)
+            next_journal_step(&p, h, err, 1, after_rejection, last, proposed)
         };
         let h = 1e-4;
-        // 0.9 err^(-1/2): 1.8 at err = 0.25; at most 4, at least 0.2.
+        // A first-order estimate (ROS2's): 0.9 err^(-1/2): 1.8 at err = 0.25; at most 4, at
+        // least 0.2. A second-order one (ROS34PW2's): 0.9 err^(-1/3): 1.8 at err = 0.125.
         assert_eq!(next(h, 0.25, false, false, h), h * 1.8);
+        let f = next_journal_step(&p, h, 0.125, 2, false, false, h) / h;
+        assert!((f - 1.8).abs() < 1e-12, "{f}");
+        assert_eq!(next_journal_step(&p, h, 1e-6, 2, false, false, h), h * 4.0);
+        assert_eq!(next_journal_step(&p, h, 1e3, 2, false, false, h), h * 0.2);
         assert_eq!(next(h, 1e-6, false, false, h), h * 4.0);
         assert_eq!(next(h, 100.0, false, false, h), h * 0.2);
         // No growth right after a rejection; shrinking still follows the estimate.

@@ -343,10 +343,11 @@ mod tests {
 
     /// The first 10 ms of the Table 5 start-up, full model on 36 × 8, the heat solves to
     /// `tol`: BiCGSTAB iterations and the outputs at 10 ms.
-    fn heat_up(tol: Option<f64>) -> (usize, Outputs) {
+    fn heat_up(tol: Option<f64>, integrator: crate::params::Integrator) -> (usize, Outputs) {
         let p = Params {
             n_theta: 36,
             n_z: 8,
+            integrator,
             ..Params::default()
         };
         let mut m = Model::new(p).unwrap();
@@ -424,25 +425,36 @@ mod tests {
     }
 
     /// The coupled model's heat solves stop at HEAT_SOLVE_TOLERANCE (1e-9), not at the
-    /// standalone model's 1e-12: fewer iterations (measured here 91 against 126), and the
-    /// same start-up to far below its own tolerances: the peak temperature within 1e-6 K
-    /// (thermal_atol is 2e-3 K), the contact force within 1e-6 of the load, the journal
-    /// within 1e-6 of the clearance.
+    /// standalone model's 1e-12: fewer iterations (measured here 92 against 125), and the
+    /// same start-up to far below its own tolerances: the contact force within 1e-6 of the
+    /// load, the journal within 1e-6 of the clearance, the peak temperature within 1e-6 K under
+    /// ROS2 and within 1e-4 K (thermal_atol / 20) under ROS34PW2, the default. Measured:
+    /// ROS2 below 1e-6 K; ROS34PW2 1.2e-5 K, 4.4e-4 N, 2e-12 m, with the same steps in both
+    /// runs (56 / 16 journal, 24 / 1 heat steps) and 787 against 792 Reynolds solves: the
+    /// heat solves' residual moves the coupled solves' convergence, which ROS34PW2's stages,
+    /// further apart than ROS2's, carry further.
     #[test]
     fn the_coupled_heat_solves_stop_at_their_own_tolerance() {
-        let (it_loose, o_loose) = heat_up(None);
-        let (it_tight, o_tight) = heat_up(Some(crate::thermal::SOLVER_TOLERANCE));
-        eprintln!("BiCGSTAB iterations: {it_loose} at 1e-9, {it_tight} at 1e-12");
-        // The counts are sums over the run's heat solves (measured 91 and 126; 392 and 528 in
-        // the storage order, before the radial-line order of the heat solve): a count that
-        // stayed 0 would make the comparison vacuous.
-        assert!(it_loose >= 50, "{it_loose}");
-        assert!(10 * it_loose <= 8 * it_tight, "{it_loose} vs {it_tight}");
-        assert!((o_loose.max_temperature - o_tight.max_temperature).abs() < 1e-6);
-        assert!((o_loose.contact_force - o_tight.contact_force).abs() < 1e-6 * 1000.0);
-        let c = Params::default().clearance;
-        assert!((o_loose.journal_x - o_tight.journal_x).abs() < 1e-6 * c);
-        assert!((o_loose.journal_y - o_tight.journal_y).abs() < 1e-6 * c);
+        use crate::params::Integrator;
+        for (integrator, dt_max) in [(Integrator::Ros34pw2, 1e-4), (Integrator::Ros2, 1e-6)] {
+            let (it_loose, o_loose) = heat_up(None, integrator);
+            let (it_tight, o_tight) = heat_up(Some(crate::thermal::SOLVER_TOLERANCE), integrator);
+            eprintln!(
+                "{integrator:?}: BiCGSTAB iterations: {it_loose} at 1e-9, {it_tight} at 1e-12"
+            );
+            // The counts are sums over the run's heat solves (measured 92 and 125 under
+            // ROS34PW2, 96 and 135 under ROS2; 392 and 528 in the storage order, before the
+            // radial-line order of the heat solve): a count that stayed 0 would make the
+            // comparison vacuous.
+            assert!(it_loose >= 50, "{it_loose}");
+            assert!(10 * it_loose <= 8 * it_tight, "{it_loose} vs {it_tight}");
+            let dt = (o_loose.max_temperature - o_tight.max_temperature).abs();
+            assert!(dt < dt_max, "{integrator:?}: {dt} K");
+            assert!((o_loose.contact_force - o_tight.contact_force).abs() < 1e-6 * 1000.0);
+            let c = Params::default().clearance;
+            assert!((o_loose.journal_x - o_tight.journal_x).abs() < 1e-6 * c);
+            assert!((o_loose.journal_y - o_tight.journal_y).abs() < 1e-6 * c);
+        }
     }
 
     /// The Table 5 start-up on 36 × 8 from rest (the full model: rough, elastic, heat), by
