@@ -1,8 +1,8 @@
 """Work-precision plot of the error-controlled time stepping (README Performance section).
 
 Reads target/startup_work_precision.csv (written by `cargo bench --bench startup`, part
-"scan": the 72 x 12 start-up at the default tolerances scaled by 4, 1 and 1/4, and the fixed-step
-scheme, errors against tests/data/reference_startup_72x12.csv) and writes
+"scan": the 72 x 12 start-up at the default tolerances scaled by 4, 1 and 1/4 with ROS34PW2 (the
+default) and ROS2, and the fixed-step scheme, errors against tests/data/reference_startup_72x12.csv) and writes
 docs/work_precision.png: CPU time against the largest contact-force error (per cent of the load)
 and the peak-temperature error.
 
@@ -25,7 +25,7 @@ for ax, key, label in [
     (axes[0], "max_contact_force_error_n", "largest contact-force error [% of load]"),
     (axes[1], "peak_temperature_error_k", "peak-temperature error [K]"),
 ]:
-    for scheme, marker in [("error-controlled", "o-"), ("fixed", "s")]:
+    for scheme, marker in [("ROS34PW2", "o-"), ("ROS2", "^-"), ("fixed", "s")]:
         pts = [r for r in rows if r["scheme"].startswith(scheme)]
         if not pts:
             continue

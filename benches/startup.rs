@@ -8,7 +8,8 @@
 //!    simulated time, solver statistics), printed as a Markdown table and written to
 //!    target/startup_bench.csv;
 //! 3. the work-precision scan: the 72 x 12 start-up at the default tolerances scaled by 4, 1,
-//!    1/4 and with the fixed-step scheme, errors against the fine fixed-step reference
+//!    1/4 with each error-controlled integrator (ROS34PW2, the default, and ROS2) and with the
+//!    fixed-step scheme, errors against the fine fixed-step reference
 //!    tests/data/reference_startup_72x12.csv, written to target/startup_work_precision.csv
 //!    (plotted by benches/plot_work_precision.py).
 //!
@@ -181,19 +182,26 @@ fn scan(out: &mut String) {
     md(out, "\n| scheme | tolerance factor | CPU [s] | steps | max contact force error [% load] | max orbit error [% C] | peak T error [K] |");
     md(out, "|---|---|---|---|---|---|---|");
     let base = grid(72, 12);
-    let mut runs: Vec<(&str, f64, Params)> = [4.0, 1.0, 0.25]
-        .iter()
-        .map(|&f| {
+    let mut runs: Vec<(&str, f64, Params)> = [
+        ("ROS34PW2 (default)", Integrator::Ros34pw2),
+        ("ROS2", Integrator::Ros2),
+    ]
+    .iter()
+    .flat_map(|&(scheme, integrator)| {
+        let base = &base;
+        [4.0, 1.0, 0.25].into_iter().map(move |f| {
             let p = Params {
+                integrator,
                 rtol: base.rtol * f,
                 atol: base.atol * f,
                 atol_velocity: base.atol_velocity * f,
                 thermal_atol: base.thermal_atol * f,
                 ..base.clone()
             };
-            ("error-controlled", f, p)
+            (scheme, f, p)
         })
-        .collect();
+    })
+    .collect();
     runs.push((
         "fixed 5e-5 s / 1e-4 s",
         f64::NAN,
@@ -302,7 +310,8 @@ fn main() {
             &mut out,
             "\nWork against precision: the 72 × 12 start-up (0.1 s) at the default tolerances \
              scaled by the factor (`solver.rtol`, `solver.atol`, `solver.atol_velocity`, \
-             `solver.thermal_atol`) and the fixed-step scheme, errors against the fine \
+             `solver.thermal_atol`) with each error-controlled integrator (`solver.integrator` \
+             3, the default, and 2) and the fixed-step scheme, errors against the fine \
              fixed-step reference `tests/data/reference_startup_72x12.csv`:",
         );
         scan(&mut out);
