@@ -443,27 +443,37 @@ mod tests {
         y
     }
 
-    #[test]
-    fn ros2_is_second_order_with_any_jacobian() {
+    /// `run` (the oscillator m = 2, c = 0.6, k = 50 to t = 1 in n steps, the Jacobian's
+    /// stiffness and damping given) with the exact J, no J at all and a J 3x too stiff: the
+    /// error must fall by more than `ratio` per halving of the step from each n of `ns` to
+    /// the next; and very stiff damping (c/m = 1e7 /s) at 1e4 x RK4's step limit stays
+    /// bounded (L-stable).
+    fn assert_order_with_any_jacobian(
+        run: fn(usize, f64, f64, f64) -> Y,
+        ns: [usize; 3],
+        ratio: f64,
+    ) {
         let (m, c, k) = (2.0, 0.6, 50.0);
         let ex = exact(1.0, m, c, k);
-        // Exact J, no J at all, and a J 3x too stiff: second order in each case (ratio 4 per
-        // halving; 3.6 allows for the next term) — the W-method property the lagged
-        // stiffness relies on.
         for (jk, jc) in [(k, c), (0.0, 0.0), (3.0 * k, 3.0 * c)] {
-            let e: Vec<f64> = [400, 800, 1600]
+            let e: Vec<f64> = ns
                 .iter()
-                .map(|&n| (run_ros2(n, c, jk, jc)[0] - ex).abs())
+                .map(|&n| (run(n, c, jk, jc)[0] - ex).abs())
                 .collect();
             assert!(
-                e[0] / e[1] > 3.6 && e[1] / e[2] > 3.6,
+                e[0] / e[1] > ratio && e[1] / e[2] > ratio,
                 "J ({jk}, {jc}): {e:?}"
             );
         }
-        // L-stable: very stiff damping (c/m = 1e7 /s) at 1e4 x RK4's step limit stays bounded
-        // and decays.
-        let y = run_ros2(100, 2e7, k, 2e7);
+        let y = run(100, 2e7, k, 2e7);
         assert!(y.iter().all(|v| v.is_finite() && v.abs() <= 1.0), "{y:?}");
+    }
+
+    #[test]
+    fn ros2_is_second_order_with_any_jacobian() {
+        // Second order in each case (ratio 4 per halving; 3.6 allows for the next term): the
+        // W-method property the lagged stiffness relies on.
+        assert_order_with_any_jacobian(run_ros2, [400, 800, 1600], 3.6);
     }
 
     #[test]
@@ -575,25 +585,10 @@ mod tests {
 
     #[test]
     fn ros34pw2_is_third_order_with_any_jacobian() {
-        let (m, c, k) = (2.0, 0.6, 50.0);
-        let ex = exact(1.0, m, c, k);
-        // Exact J, no J at all, and a J 3x too stiff: third order in each case (ratio 8 per
-        // halving; 7 allows for the next term), the W-method property the lagged stiffness
-        // relies on. Without the hJ Σ γ_ij k_j terms it is of first order (ratio 2, measured,
-        // even with the exact J).
-        for (jk, jc) in [(k, c), (0.0, 0.0), (3.0 * k, 3.0 * c)] {
-            let e: Vec<f64> = [100, 200, 400]
-                .iter()
-                .map(|&n| (run_ros34(n, c, jk, jc)[0] - ex).abs())
-                .collect();
-            assert!(
-                e[0] / e[1] > 7.0 && e[1] / e[2] > 7.0,
-                "J ({jk}, {jc}): {e:?}"
-            );
-        }
-        // L-stable: very stiff damping (c/m = 1e7 /s) at 1e4 x RK4's step limit stays bounded.
-        let y = run_ros34(100, 2e7, k, 2e7);
-        assert!(y.iter().all(|v| v.is_finite() && v.abs() <= 1.0), "{y:?}");
+        // Third order in each case (ratio 8 per halving; 7 allows for the next term). Without
+        // the hJ Σ γ_ij k_j terms it is of first order (ratio 2, measured, even with the exact
+        // J).
+        assert_order_with_any_jacobian(run_ros34, [100, 200, 400], 7.0);
     }
 
     #[test]

@@ -963,6 +963,25 @@ mod tests {
     use crate::model::INITIAL_SPEED;
     use crate::params::Params;
 
+    /// The Table 5 bearing on 36 × 8 (full model) in equilibrium at 1000 rpm under 1 kN, and
+    /// the inputs that hold it there.
+    fn settled_36x8() -> (Model, StepInputs) {
+        let p = Params {
+            n_theta: 36,
+            n_z: 8,
+            ..Params::default()
+        };
+        let mut m = Model::new(p).unwrap();
+        let w = 1000.0 * std::f64::consts::PI / 30.0;
+        m.initialize_at_speed(0.0, 1000.0, w).unwrap();
+        let inputs = StepInputs {
+            speed: w,
+            speed_rate: 0.0,
+            load: 1000.0,
+        };
+        (m, inputs)
+    }
+
     /// A communication step of 1e10 s at constant speed from the isothermal steady equilibrium at
     /// 1000 rpm (temperatures at ambient), 36 × 8: the heat-up takes minutes of simulated time and
     /// the journal follows it, after which the error estimates vanish and the steps grow
@@ -982,19 +1001,7 @@ mod tests {
     /// ~100 s and the step did not end either.
     #[test]
     fn a_huge_communication_step_costs_what_the_physics_needs() {
-        let p = Params {
-            n_theta: 36,
-            n_z: 8,
-            ..Params::default()
-        };
-        let mut m = Model::new(p).unwrap();
-        let w = 1000.0 * std::f64::consts::PI / 30.0;
-        m.initialize_at_speed(0.0, 1000.0, w).unwrap();
-        let inputs = StepInputs {
-            speed: w,
-            speed_rate: 0.0,
-            load: 1000.0,
-        };
+        let (mut m, inputs) = settled_36x8();
         m.step(1e10, &inputs).unwrap();
         let s = *m.step_stats();
         assert!(s.steps_accepted < 10_000, "{s:?}");
@@ -1162,20 +1169,8 @@ mod tests {
         assert_eq!(method_for_step(Method::Ros34pw2, 0.01), Method::Ros34pw2);
         assert_eq!(method_for_step(Method::Ros34pw2, 0.0101), Method::Ros2);
         assert_eq!(method_for_step(Method::Ros2, 1e-6), Method::Ros2);
-        let p = Params {
-            n_theta: 36,
-            n_z: 8,
-            ..Params::default()
-        };
-        assert_eq!(p.integrator, Integrator::Ros34pw2);
-        let mut m = Model::new(p).unwrap();
-        let w = 1000.0 * std::f64::consts::PI / 30.0;
-        m.initialize_at_speed(0.0, 1000.0, w).unwrap();
-        let inputs = StepInputs {
-            speed: w,
-            speed_rate: 0.0,
-            load: 1000.0,
-        };
+        let (mut m, inputs) = settled_36x8();
+        assert_eq!(m.params().integrator, Integrator::Ros34pw2);
         m.step(1e4, &inputs).unwrap();
         m.step(1e5, &inputs).unwrap();
         let s = *m.step_stats();
