@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="JournalBearing" guid="{2309d236-0668-7c5b-ed5f-da5823998ed6}" description="Plain journal bearing during start-up: transient tribo-dynamic mixed-TEHD model (Xiang et al., Tribology International 2020, doi 10.1016/j.triboint.2019.106123)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="journal-bearing 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="JournalBearing" guid="{10b89dfc-cbe4-54e8-51aa-6585018ec8fa}" description="Plain journal bearing during start-up: transient tribo-dynamic mixed-TEHD model (Xiang et al., Tribology International 2020, doi 10.1016/j.triboint.2019.106123)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="journal-bearing 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="JournalBearing" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -251,7 +251,7 @@
     <ScalarVariable name="grid.n_r_journal" valueReference="59" description="Radial layers in the journal (thermal model)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="64" start="6"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.internal_step" valueReference="60" description="Internal (mechanical) time step: fixed for solver.integrator 0 and 1, the first step for 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.internal_step" valueReference="60" description="Internal (mechanical) time step: fixed for solver.integrator 0 and 1, the first step for 2 and 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="1e-7" max="1" start="5e-5"/>
     </ScalarVariable>
     <ScalarVariable name="solver.thermal_step" valueReference="61" description="Thermal time step: fixed when solver.thermal_adaptive is false, else the first step (the temperature field is also advanced at the end of every communication step)" causality="parameter" variability="fixed" initial="exact">
@@ -263,13 +263,13 @@
     <ScalarVariable name="solver.max_internal_step" valueReference="63" description="Largest internal and thermal step of the error-controlled integrators (steps grow at most 4x per accepted step)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="1e-9" max="1e12" start="1e9"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.rtol" valueReference="64" description="Relative tolerance of the journal's error-controlled integrator (solver.integrator = 2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.rtol" valueReference="64" description="Relative tolerance of the journal's error-controlled integrator (solver.integrator = 2 or 3)" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-12" max="1" start="1e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.atol" valueReference="65" description="Absolute tolerance on the journal position (solver.integrator = 2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.atol" valueReference="65" description="Absolute tolerance on the journal position (solver.integrator = 2 or 3)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="1e-15" max="0.001" start="1e-9"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.atol_velocity" valueReference="66" description="Absolute tolerance on the journal velocity (solver.integrator = 2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.atol_velocity" valueReference="66" description="Absolute tolerance on the journal velocity (solver.integrator = 2 or 3)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="1e-15" max="1" start="1e-7"/>
     </ScalarVariable>
     <ScalarVariable name="solver.thermal_adaptive" valueReference="67" description="Thermal step chosen from its local error estimate (true) or fixed at solver.thermal_step (false)" causality="parameter" variability="fixed" initial="exact">
