@@ -475,3 +475,40 @@ fn step_statistics_add_up_to_the_total() {
         "{back_substitutions} back-substitutions"
     );
 }
+
+/// A failed solve of a ROS34PW2 step hands the rest of the way to the synchronisation point to
+/// ROS2 (`model::stepping`): ROS34PW2's stage points reach further from a step's start than
+/// ROS2's, into states where the load–deformation iteration may not converge. The 8 x 2 full
+/// model (the session of examples/fmi_session.rs: 1 ms communication steps of a start-up at
+/// 1e4 rad/s²) discarded its second communication step without the fallback (a stage's eq. 27
+/// iteration at 200 iterations, again at every quartered step: measured), and takes it with
+/// the fallback (13 failed steps, 164 accepted; ROS2 alone: 1 failed). The third step, from
+/// where the second ended, ran into 4400 failed steps without it.
+#[test]
+fn a_failed_ros34pw2_solve_falls_back_to_ros2() {
+    let p = Params {
+        n_theta: 8,
+        n_z: 2,
+        n_r_shell: 1,
+        n_film: 1,
+        n_r_journal: 1,
+        internal_step: 1e-4,
+        ..Params::default()
+    };
+    assert_eq!(p.integrator, Integrator::Ros34pw2);
+    let mut m = Model::new(p).unwrap();
+    m.initialize(0.0, LOAD).unwrap();
+    let mut failed = 0;
+    for k in 0..3 {
+        let inputs = StepInputs {
+            speed: 10.0 * k as f64,
+            speed_rate: 1e4,
+            load: LOAD,
+        };
+        m.step(1e-3, &inputs)
+            .unwrap_or_else(|e| panic!("communication step {k}: {e}"));
+        failed += m.step_stats().steps_failed;
+    }
+    // The fallback was needed: the run has failed steps.
+    assert!(failed > 0, "{:?}", m.total_stats());
+}

@@ -597,6 +597,8 @@ fn journal_until(
     let mut rejected = false;
     // The damping of the iteration matrix of a retry after the squeeze film's kink.
     let mut w_damping: Option<Matrix2<f64>> = None;
+    // After a failed solve of a ROS34PW2 step, ROS2 steps to the target (see below).
+    let mut ros2_after_failure = false;
     while st.time < t_target {
         let proposed = st.h_next;
         let landing = landing(st.time, proposed, t_target, early_from);
@@ -611,7 +613,11 @@ fn journal_until(
         // cannot be met at that resolution; typically the squeeze-film layer right after an
         // input jump): counted as forced. Only a failing solve at the minimum step fails.
         let forced = h <= p.min_internal_step * (1.0 + 1e-9);
-        let step_method = method_for_step(method, h);
+        let step_method = if ros2_after_failure {
+            Method::Ros2
+        } else {
+            method_for_step(method, h)
+        };
         let order = Rosenbrock::estimate_order(step_method);
         let attempt = rosenbrock_attempt(
             core,
@@ -671,6 +677,13 @@ fn journal_until(
                 stats.steps_failed += 1;
                 rejected = true;
                 st.jac_age = u32::MAX; // retry with a fresh stiffness
+                                       // ROS34PW2's stage points reach further from the step's start than ROS2's
+                                       // (weights up to 1.5), into states where the load–deformation iteration may
+                                       // not converge: the rest of the way to the target is taken by ROS2, which did
+                                       // not fail where ROS34PW2 did (the 8 x 2 session of examples/fmi_session.rs:
+                                       // ROS34PW2 alone failed 4400 times in one communication step and then
+                                       // discarded one, ROS2 failed once).
+                ros2_after_failure |= step_method == Method::Ros34pw2;
                 st.h_next = 0.25 * h;
                 if st.h_next < p.min_internal_step {
                     return Err(e);
