@@ -702,6 +702,9 @@ mod tests {
         );
         for method in [Method::Ros2, Method::Ros34pw2] {
             let r = Rosenbrock::new(method, &km, &dm, 2.0, 1e-3).unwrap();
+            // The first stage is at the step's start, whatever the stages' slots hold.
+            let y0 = [1.0, -0.5, 0.1, 0.2];
+            assert_eq!(r.point(0, &y0, &[[1.0; 4]; 4]), y0);
             assert_eq!(r.c(0), 0.0);
             assert_eq!(r.c(r.stages() - 1), 1.0);
         }
