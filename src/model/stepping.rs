@@ -2,9 +2,10 @@
 //! heat model, by the thermal step.
 //!
 //! Two schemes (docs/model.md §10):
-//! - **Error-controlled, multi-rate** (`solver.integrator = 2`, the default): the journal is
-//!   advanced by ROS2 ([`crate::dynamics::Ros2`]) with its step chosen from the embedded error
-//!   estimate and `solver.rtol`/`solver.atol`/`solver.atol_velocity`; the heat model takes its
+//! - **Error-controlled, multi-rate** (`solver.integrator` 3, the default, or 2): the journal
+//!   is advanced by ROS34PW2 ([`crate::dynamics::Ros34pw2`], ROS2 on steps above
+//!   [`ROS34PW2_MAX_STEP`]) or by ROS2 ([`crate::dynamics::Ros2`]) with its step chosen from
+//!   the embedded error estimate and `solver.rtol`/`solver.atol`/`solver.atol_velocity`; the heat model takes its
 //!   own, usually longer, steps chosen from its own error estimate and `solver.thermal_atol`
 //!   ([`super::thermal_link::heat_update`]). The journal's steps end on the heat model's step
 //!   ends (synchronisation points), and both end on the communication point; a heat step short
@@ -24,7 +25,8 @@
 //!   thermal step `solver.thermal_step`, as before error control existed.
 //!
 //! Step-size rule of the error-controlled journal steps: h_new = h·min(4, max(0.2,
-//! 0.9·err^(−1/2))) (the estimate is that of a first-order solution: local error ∝ h²), no
+//! 0.9·err^(−1/(q + 1)))) with q the order of the embedded solution (ROS2: 1, local error
+//! ∝ h²; ROS34PW2: 2, [`step_factor`]), no
 //! growth in the step after a rejection, at most `solver.max_internal_step` and at least
 //! `solver.min_internal_step` (a forced step's estimate does not shrink the next); a journal
 //! step cut short by a synchronisation point keeps its proposal (or more, if its own estimate
@@ -80,6 +82,11 @@ pub(crate) struct StepWork {
 const GROW_MAX: f64 = 4.0;
 const SHRINK_MIN: f64 = 0.2;
 const SAFETY: f64 = 0.9;
+
+/// The order of the heat step's solution (backward Euler, its error estimated from the change
+/// of the rate since the last step, [`super::thermal_link::heat_update`]: local error ∝ h²),
+/// for [`step_factor`].
+const HEAT_ESTIMATE_ORDER: u32 = 1;
 
 /// A rejected step whose last stage's damping exceeds its start's by more than this factor
 /// crossed the squeeze film's kink (a smooth change over one step moves the damping by
@@ -413,9 +420,10 @@ fn rosenbrock_attempt(
 pub const ROS34PW2_MAX_STEP: f64 = 0.01;
 
 /// The W-method of a journal step of length h under the integrator's `method`: ROS34PW2 up to
-/// [`ROS34PW2_MAX_STEP`], ROS2 beyond it; ROS2 always under ROS2.
-fn method_for_step(method: Method, h: f64) -> Method {
-    if method == Method::Ros34pw2 && h > ROS34PW2_MAX_STEP {
+/// [`ROS34PW2_MAX_STEP`], ROS2 beyond it and for the rest of the way to the synchronisation
+/// point once a ROS34PW2 step's solve has failed (`after_failure`); ROS2 always under ROS2.
+fn method_for_step(method: Method, h: f64, after_failure: bool) -> Method {
+    if method == Method::Ros34pw2 && (after_failure || h > ROS34PW2_MAX_STEP) {
         Method::Ros2
     } else {
         method
@@ -613,11 +621,7 @@ fn journal_until(
         // cannot be met at that resolution; typically the squeeze-film layer right after an
         // input jump): counted as forced. Only a failing solve at the minimum step fails.
         let forced = h <= p.min_internal_step * (1.0 + 1e-9);
-        let step_method = if ros2_after_failure {
-            Method::Ros2
-        } else {
-            method_for_step(method, h)
-        };
+        let step_method = method_for_step(method, h, ros2_after_failure);
         let order = Rosenbrock::estimate_order(step_method);
         let attempt = rosenbrock_attempt(
             core,
@@ -731,7 +735,7 @@ fn next_journal_step(
 /// communication steps. One stretched onto the communication point (at most 1 % longer)
 /// takes its own estimate.
 fn next_heat_step(p: &crate::params::Params, h: f64, err: f64, last: bool, proposed: f64) -> f64 {
-    let h_new = (h * step_factor(err, 1)).min(p.max_internal_step);
+    let h_new = (h * step_factor(err, HEAT_ESTIMATE_ORDER)).min(p.max_internal_step);
     if last && h < proposed {
         h_new.min(proposed)
     } else {
@@ -826,7 +830,7 @@ fn step_adaptive(
                 trial.copy_from(sync);
                 trial.h_next = h_journal.min(h);
                 stats.thermal_rejected += 1;
-                trial.h_heat_next = h_taken * step_factor(err, 1).min(1.0);
+                trial.h_heat_next = h_taken * step_factor(err, HEAT_ESTIMATE_ORDER).min(1.0);
                 if trial.h_heat_next < p.min_internal_step {
                     return Err(failed(
                         t0,
@@ -1179,9 +1183,16 @@ mod tests {
     /// bound 30 lies between. (The bound's cost side: `tests/stepping.rs`, the heat-up.)
     #[test]
     fn a_settled_bearings_long_steps_are_ros2_steps() {
-        assert_eq!(method_for_step(Method::Ros34pw2, 0.01), Method::Ros34pw2);
-        assert_eq!(method_for_step(Method::Ros34pw2, 0.0101), Method::Ros2);
-        assert_eq!(method_for_step(Method::Ros2, 1e-6), Method::Ros2);
+        assert_eq!(
+            method_for_step(Method::Ros34pw2, 0.01, false),
+            Method::Ros34pw2
+        );
+        assert_eq!(
+            method_for_step(Method::Ros34pw2, 0.0101, false),
+            Method::Ros2
+        );
+        assert_eq!(method_for_step(Method::Ros34pw2, 1e-6, true), Method::Ros2);
+        assert_eq!(method_for_step(Method::Ros2, 1e-6, false), Method::Ros2);
         let (mut m, inputs) = settled_36x8();
         assert_eq!(m.params().integrator, Integrator::Ros34pw2);
         m.step(1e4, &inputs).unwrap();
