@@ -223,10 +223,12 @@ impl Ros34pw2 {
     /// embedded second-order solution).
     pub fn solution(&self, y: &Y, ks: &[Y; 4]) -> (Y, Y) {
         let h = self.h;
-        let sum = |w: &dyn Fn(usize) -> f64, c: usize| (0..4).map(|i| w(i) * ks[i][c]).sum::<f64>();
+        let error_weights: [f64; 4] =
+            std::array::from_fn(|i| ROS34PW2_B[i] - ROS34PW2_B_EMBEDDED[i]);
+        let sum = |w: &[f64; 4], c: usize| (0..4).map(|i| w[i] * ks[i][c]).sum::<f64>();
         (
-            std::array::from_fn(|c| y[c] + h * sum(&|i| ROS34PW2_B[i], c)),
-            std::array::from_fn(|c| h * sum(&|i| ROS34PW2_B[i] - ROS34PW2_B_EMBEDDED[i], c)),
+            std::array::from_fn(|c| y[c] + h * sum(&ROS34PW2_B, c)),
+            std::array::from_fn(|c| h * sum(&error_weights, c)),
         )
     }
 }
@@ -344,6 +346,16 @@ pub fn error_norm(y0: &Y, y1: &Y, err: &Y, rtol: f64, atol_pos: f64, atol_vel: f
 mod tests {
     use super::*;
 
+    /// y' of the damped oscillator m x'' + c x' + k x = 0 in both coordinates.
+    fn damped_oscillator(y: &Y, m: f64, c: f64, k: f64) -> Y {
+        [
+            y[2],
+            y[3],
+            (-k * y[0] - c * y[2]) / m,
+            (-k * y[1] - c * y[3]) / m,
+        ]
+    }
+
     /// Damped oscillator m ẍ + c ẋ + k x = 0 in both coordinates, exact solution known.
     fn exact(t: f64, m: f64, c: f64, k: f64) -> f64 {
         let z = c / (2.0 * m);
@@ -356,14 +368,7 @@ mod tests {
         let t_end = 1.0;
         let dt = t_end / n as f64;
         let mut y = [1.0, 1.0, 0.0, 0.0];
-        let mut f = |_t: f64, y: &Y| -> Result<Y, ()> {
-            Ok([
-                y[2],
-                y[3],
-                (-k * y[0] - c * y[2]) / m,
-                (-k * y[1] - c * y[3]) / m,
-            ])
-        };
+        let mut f = |_t: f64, y: &Y| -> Result<Y, ()> { Ok(damped_oscillator(y, m, c, k)) };
         for s in 0..n {
             y = rk4_step(&mut f, s as f64 * dt, &y, dt).unwrap();
         }
@@ -389,12 +394,7 @@ mod tests {
             let km = Matrix2::new(-k, 0.0, 0.0, -k);
             let dm = Matrix2::new(-c, 0.0, 0.0, -c);
             for _ in 0..n {
-                let f = [
-                    y[2],
-                    y[3],
-                    (-k * y[0] - c * y[2]) / m,
-                    (-k * y[1] - c * y[3]) / m,
-                ];
+                let f = damped_oscillator(&y, m, c, k);
                 y = linearly_implicit_step(&y, &f, &[0.0; 4], &km, &dm, m, dt).unwrap();
             }
             // Both coordinates start alike and obey the same equation.
@@ -423,14 +423,7 @@ mod tests {
         let (m, k) = (2.0, 50.0);
         let dt = 1.0 / n as f64;
         let mut y = [1.0, 1.0, 0.0, 0.0];
-        let f = |y: &Y| {
-            [
-                y[2],
-                y[3],
-                (-k * y[0] - c * y[2]) / m,
-                (-k * y[1] - c * y[3]) / m,
-            ]
-        };
+        let f = |y: &Y| damped_oscillator(y, m, c, k);
         let km = Matrix2::new(-jk, 0.0, 0.0, -jk);
         let dm = Matrix2::new(-jc, 0.0, 0.0, -jc);
         for _ in 0..n {
@@ -484,14 +477,7 @@ mod tests {
         let km = Matrix2::new(-k, 0.0, 0.0, -k);
         let dm = Matrix2::new(-c, 0.0, 0.0, -c);
         let y = [1.0, 1.0, 0.0, 0.0];
-        let f = |y: &Y| {
-            [
-                y[2],
-                y[3],
-                (-k * y[0] - c * y[2]) / m,
-                (-k * y[1] - c * y[3]) / m,
-            ]
-        };
+        let f = |y: &Y| damped_oscillator(y, m, c, k);
         let est = |h: f64| {
             let r = Ros2::new(&km, &dm, m, h).unwrap();
             let k1 = r.stage1(&f(&y), &[0.0; 4]).unwrap();
@@ -563,14 +549,7 @@ mod tests {
     fn run_ros34(n: usize, c: f64, jk: f64, jc: f64) -> Y {
         let (m, k) = (2.0, 50.0);
         let dt = 1.0 / n as f64;
-        let f = |_t: f64, y: &Y| {
-            [
-                y[2],
-                y[3],
-                (-k * y[0] - c * y[2]) / m,
-                (-k * y[1] - c * y[3]) / m,
-            ]
-        };
+        let f = |_t: f64, y: &Y| damped_oscillator(y, m, c, k);
         let (km, dm) = (
             Matrix2::new(-jk, 0.0, 0.0, -jk),
             Matrix2::new(-jc, 0.0, 0.0, -jc),
@@ -602,14 +581,7 @@ mod tests {
             Matrix2::new(-c, 0.0, 0.0, -c),
         );
         let y = [1.0, 1.0, 0.0, 0.0];
-        let f = |_t: f64, y: &Y| {
-            [
-                y[2],
-                y[3],
-                (-k * y[0] - c * y[2]) / m,
-                (-k * y[1] - c * y[3]) / m,
-            ]
-        };
+        let f = |_t: f64, y: &Y| damped_oscillator(y, m, c, k);
         let est = |h: f64| {
             let (y1, e) = rosw_step(Method::Ros34pw2, (&km, &dm, m), &f, &[0.0; 4], 0.0, &y, h);
             error_norm(&y, &y1, &e, 0.0, 1.0, 1.0)
