@@ -6,7 +6,7 @@ use journal_bearing::model::{Model, StepInputs, StepStats};
 use journal_bearing::params::{Integrator, Params};
 #[path = "common/reference.rs"]
 mod reference;
-use reference::reference;
+use reference::{reference, reference_file};
 #[path = "common/startup.rs"]
 mod common_startup;
 use common_startup::{omega_max, run_on, LOAD};
@@ -77,6 +77,55 @@ fn default_tolerances_reproduce_the_fine_fixed_step_reference() {
     println!(
         "worst contact force {worst_f:.3} N, orbit {:.3} % C, peak {t_new:.4} vs {t_ref:.4} K; {stats:?}",
         100.0 * worst_orbit / c
+    );
+}
+
+/// The Proelss case B preset (17.5 kN on a 100 mm shaft, run up to 4000 rpm in 5 s) with its
+/// own velocity tolerance (5e-10 m/s, the preset's `solver.atol_velocity`) against the tight
+/// reference tests/data/reference_prolss_b_36x8.csv (its header: 1/1000 and tighter of the
+/// defaults), 36 x 8 grid, the first 20 ms: contact force within 1 % of the load at every
+/// output point, the accuracy the error control must keep (as for Table 5 above). Measured
+/// 0.73 %; at the default 1e-7 m/s the error is 21.7 % and at 1e-9 m/s 1.39 %, so the test
+/// fails if the preset loses its tolerance (README, Time stepping, "Tolerances for bearings
+/// larger than Table 5's").
+#[test]
+fn the_proelss_b_preset_holds_the_contact_force_with_its_velocity_tolerance() {
+    let case = journal_bearing::presets::Case::builtin("prolss-b").unwrap();
+    let mut p = case.params().unwrap();
+    assert_eq!(p.atol_velocity, 5e-10, "the preset's tolerance");
+    p.n_theta = 36;
+    p.n_z = 8;
+    let run = &case.run;
+    let mut m = Model::new(p).unwrap();
+    m.initialize(0.0, run.load).unwrap();
+    let speed = History::ramp(run.rpm * std::f64::consts::PI / 30.0, run.ramp);
+    let rows = driver::run(
+        &mut m,
+        &speed,
+        &History::constant(run.load),
+        0.02,
+        run.step,
+        |_| {},
+    )
+    .unwrap();
+    let r = reference_file("reference_prolss_b_36x8.csv");
+    assert_eq!(rows.len(), r.len());
+    let mut worst = 0.0f64;
+    for (a, b) in rows.iter().zip(&r) {
+        assert!((a.time - b[0]).abs() < 1e-12, "{} vs {}", a.time, b[0]);
+        let df = (a.outputs.contact_force - b[3]).abs();
+        worst = worst.max(df);
+        assert!(
+            df <= 0.01 * run.load,
+            "t {}: contact force off by {df} N ({:.2} % of the load)",
+            a.time,
+            100.0 * df / run.load
+        );
+    }
+    println!(
+        "worst contact force error {:.3} % of the load; {:?}",
+        100.0 * worst / run.load,
+        m.total_stats()
     );
 }
 
