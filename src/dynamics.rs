@@ -171,6 +171,14 @@ const ROS34PW2_B_EMBEDDED: [f64; 4] = [
     2.179_332_607_542_295e-1,
 ];
 
+/// b − b̂: the weights of the error estimate (the main solution less the embedded one).
+const ROS34PW2_ERROR_WEIGHTS: [f64; 4] = [
+    ROS34PW2_B[0] - ROS34PW2_B_EMBEDDED[0],
+    ROS34PW2_B[1] - ROS34PW2_B_EMBEDDED[1],
+    ROS34PW2_B[2] - ROS34PW2_B_EMBEDDED[2],
+    ROS34PW2_B[3] - ROS34PW2_B_EMBEDDED[3],
+];
+
 /// One ROS34PW2 step of length h (Rang and Angermann, BIT Numer. Math. 45, 2005): four
 /// stages, third order for *any* matrix J (a W-method, like [`Ros2`]), stiffly accurate
 /// (b_i = α_4i + γ_4i) and L-stable; its embedded solution is of second order (stability
@@ -223,12 +231,10 @@ impl Ros34pw2 {
     /// embedded second-order solution).
     pub fn solution(&self, y: &Y, ks: &[Y; 4]) -> (Y, Y) {
         let h = self.h;
-        let error_weights: [f64; 4] =
-            std::array::from_fn(|i| ROS34PW2_B[i] - ROS34PW2_B_EMBEDDED[i]);
         let sum = |w: &[f64; 4], c: usize| (0..4).map(|i| w[i] * ks[i][c]).sum::<f64>();
         (
             std::array::from_fn(|c| y[c] + h * sum(&ROS34PW2_B, c)),
-            std::array::from_fn(|c| h * sum(&error_weights, c)),
+            std::array::from_fn(|c| h * sum(&ROS34PW2_ERROR_WEIGHTS, c)),
         )
     }
 }
